@@ -1,0 +1,114 @@
+// tonerdem forces: evaluates the field-physics kernels for one configuration
+// (docs/physics-fields.md).
+//   forces sphere-plane  electrostatic force on a grounded sphere near a plane at voltage V
+//   forces dipole-pair   magnetic force on point dipole 1 from point dipole 2
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "apps/commands.hpp"
+#include "apps/json.hpp"
+#include "core/errors.hpp"
+#include "kernels/electric/sphere_plane.hpp"
+#include "kernels/magnetic/dipole.hpp"
+
+namespace tonerdem::cli {
+namespace {
+
+struct SpherePlaneOptions {
+  double radius = 0.0, gap = 0.0, voltage = 0.0;
+  bool json = false;
+};
+
+struct DipolePairOptions {
+  std::string m1, m2, r;
+  bool json = false;
+};
+
+/// Parses "X,Y" (two finite numbers, nothing else) or throws InputError naming the option.
+kernels::magnetic::Vec2 parse_vec2(const std::string& text, const char* option) {
+  const auto fail = [&] {
+    return InputError(std::string(option) + ": expected two comma-separated numbers X,Y, got '" +
+                      text + "'");
+  };
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) throw fail();
+  double v[2];
+  const std::string parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
+  for (int k = 0; k < 2; ++k) {
+    const char* begin = parts[k].c_str();
+    char* end = nullptr;
+    errno = 0;
+    v[k] = std::strtod(begin, &end);
+    if (parts[k].empty() || end != begin + parts[k].size() || errno == ERANGE ||
+        !std::isfinite(v[k]))
+      throw fail();
+  }
+  return {v[0], v[1]};
+}
+
+void run_sphere_plane(const SpherePlaneOptions& o) {
+  if (!(o.radius > 0.0) || !std::isfinite(o.radius)) throw InputError("--radius must be > 0");
+  if (!(o.gap > 0.0) || !std::isfinite(o.gap)) throw InputError("--gap must be > 0");
+  if (o.gap < 1e-12 * o.radius) throw InputError("--gap must be at least 1e-12 times --radius");
+  if (!std::isfinite(o.voltage)) throw InputError("--voltage must be finite");
+  const double f_series = kernels::sphere_plane_force_series(o.radius, o.gap, o.voltage);
+  const double f_table = kernels::SpherePlaneForceTable().force(o.radius, o.gap, o.voltage);
+  if (o.json) {
+    JsonObject j;
+    j.add("force_N", f_series).add("force_table_N", f_table);
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("attractive force, bispherical series: %.17g N\n", f_series);
+    std::printf("attractive force, table:              %.17g N\n", f_table);
+  }
+}
+
+void run_dipole_pair(const DipolePairOptions& o) {
+  const auto m1 = parse_vec2(o.m1, "--m1");
+  const auto m2 = parse_vec2(o.m2, "--m2");
+  const auto r = parse_vec2(o.r, "--r");
+  if (r.x == 0.0 && r.y == 0.0) throw InputError("--r must not be zero (coincident dipoles)");
+  const auto f = kernels::magnetic::dipole_pair_force(m1, m2, r);
+  if (o.json) {
+    JsonObject j;
+    j.add("fx_N", f.x).add("fy_N", f.y);
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("force on dipole 1: (%.17g, %.17g) N\n", f.x, f.y);
+  }
+}
+
+}  // namespace
+
+void register_forces(CLI::App& app) {
+  CLI::App* forces = app.add_subcommand("forces", "Evaluate one field-physics force (SI units)");
+  forces->require_subcommand(1);
+
+  auto sp = std::make_shared<SpherePlaneOptions>();
+  CLI::App* s = forces->add_subcommand(
+      "sphere-plane", "Electrostatic attraction of a grounded sphere by a plane at voltage V");
+  s->add_option("--radius", sp->radius, "sphere radius R [m], > 0")->required();
+  s->add_option("--gap", sp->gap, "gap d between sphere surface and plane [m], >= 1e-12 R")
+      ->required();
+  s->add_option("--voltage", sp->voltage, "plane voltage V relative to the sphere [V]")->required();
+  s->add_flag("--json", sp->json,
+              R"(print one JSON object {"force_N": ..., "force_table_N": ...})");
+  s->callback([sp] { run_sphere_plane(*sp); });
+
+  auto dp = std::make_shared<DipolePairOptions>();
+  CLI::App* d = forces->add_subcommand(
+      "dipole-pair",
+      "Magnetic force on point dipole 1 from point dipole 2 (in-plane vectors X,Y; write a "
+      "negative first component as --m1=-1e-13,2e-13, with '=')");
+  d->add_option("--m1", dp->m1, "moment of dipole 1 [A m^2], MX,MY")->required();
+  d->add_option("--m2", dp->m2, "moment of dipole 2 [A m^2], MX,MY")->required();
+  d->add_option("--r", dp->r, "offset x1 - x2 [m], RX,RY, non-zero")->required();
+  d->add_flag("--json", dp->json, R"(print one JSON object {"fx_N": ..., "fy_N": ...})");
+  d->callback([dp] { run_dipole_pair(*dp); });
+}
+
+}  // namespace tonerdem::cli

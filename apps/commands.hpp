@@ -1,0 +1,13 @@
+#pragma once
+// Each subcommand lives in its own apps/cmd_<name>.cpp and adds itself to the CLI11 app here.
+// A subcommand reports bad input by throwing tonerdem::InputError (main prints it, exit status 2).
+#include <CLI/CLI.hpp>
+
+namespace tonerdem::cli {
+
+void register_config(CLI::App& app);
+void register_run(CLI::App& app);
+void register_collide(CLI::App& app);
+void register_bench(CLI::App& app);
+
+}  // namespace tonerdem::cli

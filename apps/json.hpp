@@ -1,0 +1,40 @@
+#pragma once
+// A flat JSON object printed with full double precision (%.17g): the machine-readable output of
+// the subcommands' --json flag.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace tonerdem::cli {
+
+class JsonObject {
+ public:
+  JsonObject& add(const std::string& key, double v) {
+    char buf[40];
+    if (std::isfinite(v))
+      std::snprintf(buf, sizeof buf, "%.17g", v);
+    else
+      std::snprintf(buf, sizeof buf, "null");
+    return raw(key, buf);
+  }
+  JsonObject& add(const std::string& key, long v) { return raw(key, std::to_string(v)); }
+  JsonObject& add(const std::string& key, const std::string& v) {
+    std::string quoted = "\"";
+    for (char c : v) {
+      if (c == '"' || c == '\\') quoted += '\\';
+      quoted += c;
+    }
+    return raw(key, quoted + "\"");
+  }
+  std::string str() const { return "{" + body_ + "}"; }
+
+ private:
+  JsonObject& raw(const std::string& key, const std::string& value) {
+    if (!body_.empty()) body_ += ", ";
+    body_ += "\"" + key + "\": " + value;
+    return *this;
+  }
+  std::string body_;
+};
+
+}  // namespace tonerdem::cli

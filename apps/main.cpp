@@ -1,0 +1,28 @@
+// tonerdem: the command line. Subcommands register themselves (apps/commands.hpp).
+#include <cstdio>
+#include <exception>
+
+#include "apps/commands.hpp"
+#include "core/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tonerdem: DEM engine for toner in the development nip of a Direct Imaging printer"};
+  app.require_subcommand(1);
+  tonerdem::cli::register_config(app);
+  tonerdem::cli::register_run(app);
+  tonerdem::cli::register_collide(app);
+  tonerdem::cli::register_bench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const tonerdem::InputError& e) {
+    std::fprintf(stderr, "tonerdem: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tonerdem: fatal: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,74 @@
+#pragma once
+// The resolved run configuration: every parameter in SI units with its documented default.
+// The embedded default TOML (config_toml.cpp) mirrors these defaults key by key; docs/PHYSICS.md
+// gives the source or reasoning of each value.
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace tonerdem {
+
+enum class IntegratorKind { velocity_verlet, newmark_explicit };
+
+/// Contact law parameters of one material pair (linear spring-dashpot + Cundall-Strack).
+struct ContactConfig {
+  double restitution = 0.5;     ///< e_n, normal coefficient of restitution [-], in (0, 1]
+  double contact_time = 1e-7;   ///< t_n, duration of a binary collision [s], > 0
+  double mu_static = 0.5;       ///< static Coulomb coefficient [-], >= 0
+  double mu_dynamic = 0.4;      ///< kinetic Coulomb coefficient [-], 0 <= mu_d <= mu_s
+  double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_s / k [-], > 0
+  double tangential_damping_ratio = 0.0;          ///< gamma_t / gamma_n [-], >= 0
+};
+
+enum class ClusterShape { single, dimer, trimer };
+
+struct TonerConfig {
+  std::int64_t count = 600;           ///< number of toner particles (clusters) [-]
+  double radius_mean = 4.0e-6;        ///< sphere radius, mean [m]
+  double radius_spread = 0.1;         ///< relative half-width of the uniform radius distribution [-]
+  double density = 1700.0;            ///< [kg/m^3]
+  ClusterShape cluster = ClusterShape::dimer;
+  double centre_distance_ratio = 0.8; ///< l / (2 r): centre distance of clustered spheres [-]
+  double fill_height = 150e-6;        ///< initial layer is placed up to this height above the roller [m]
+};
+
+struct RollersConfig {
+  double imaging_radius = 10e-3;           ///< imaging roller (lower, grounded) radius [m]
+  double imaging_surface_speed = 0.2;      ///< imaging roller surface speed [m/s] (+: moves +x at the nip)
+  double drum_radius = 15e-3;              ///< DI-drum (upper) radius [m]
+  double drum_surface_speed = 0.2;         ///< DI-drum surface speed [m/s] (+: moves +x at the nip)
+  double gap = 200e-6;                     ///< closest distance between the roller surfaces [m]
+};
+
+struct DomainConfig {
+  double width = 1.2e-3;                         ///< x extent of the window around the nip [m]
+  /// body acceleration [m/s^2]; the demo default (500 g) stands in for the magnet's pull on toner,
+  /// which is 100-1000 times its weight; Earth's -9.81 alone barely moves toner in 1 ms
+  std::array<double, 2> gravity = {0.0, -5000.0};
+};
+
+struct SimulationConfig {
+  double dt = 2e-9;                ///< time step [s]; refused above the integrator's stability limit
+  double duration = 3e-4;          ///< simulated time [s]
+  IntegratorKind integrator = IntegratorKind::velocity_verlet;
+  std::uint64_t seed = 1;          ///< master seed of the counter-based RNG
+  double skin = 1.0e-6;            ///< Verlet-list skin [m]
+};
+
+struct OutputConfig {
+  double timeseries_interval = 1e-6;  ///< simulated time between time-series rows [s]
+  double snapshot_interval = 1e-5;    ///< simulated time between particle snapshots [s]
+};
+
+struct Config {
+  SimulationConfig simulation;
+  DomainConfig domain;
+  RollersConfig rollers;
+  TonerConfig toner;
+  ContactConfig toner_toner;
+  ContactConfig toner_imaging_roller{.restitution = 0.4, .mu_static = 0.6, .mu_dynamic = 0.5};
+  ContactConfig toner_drum{.restitution = 0.4, .mu_static = 0.4, .mu_dynamic = 0.3};
+  OutputConfig output;
+};
+
+}  // namespace tonerdem

@@ -1,0 +1,89 @@
+#include "core/contact_store.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace tonerdem {
+
+void ContactStore::adopt_pairs(std::vector<kernels::SpherePair>&& fresh, std::size_t n_spheres) {
+  std::vector<double> eta(fresh.size(), 0.0);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    while (j < pairs_.size() && pairs_[j].key < fresh[i].key) ++j;
+    if (j < pairs_.size() && pairs_[j].key == fresh[i].key) eta[i] = eta_[j];
+  }
+  pairs_ = std::move(fresh);
+  eta_ = std::move(eta);
+  const std::size_t n = pairs_.size();
+  for (auto* c : {&fx_, &fy_, &torque_a_, &torque_b_, &overlap_}) c->assign(n, 0.0);
+  touching_.assign(n, 0);
+  kernels::build_incidence(pairs_, n_spheres, offsets_, entries_);
+}
+
+void ContactStore::resize_spheres(std::size_t n_spheres) {
+  const std::size_t n = n_spheres * static_cast<std::size_t>(n_boundaries_);
+  boundary_eta_.resize(n, 0.0);
+  boundary_touching_.resize(n, 0);
+  boundary_overlap_.resize(n_spheres, 0.0);
+}
+
+void ContactStore::remap_spheres(const std::vector<std::uint32_t>& old_of_new) {
+  const std::size_t n_old = boundary_overlap_.size(), n_new = old_of_new.size();
+  std::vector<double> eta(n_new * n_boundaries_);
+  std::vector<std::uint8_t> touching(n_new * n_boundaries_);
+  for (int w = 0; w < n_boundaries_; ++w)
+    for (std::size_t i = 0; i < n_new; ++i) {
+      eta[w * n_new + i] = boundary_eta_[w * n_old + old_of_new[i]];
+      touching[w * n_new + i] = boundary_touching_[w * n_old + old_of_new[i]];
+    }
+  boundary_eta_.swap(eta);
+  boundary_touching_.swap(touching);
+  boundary_overlap_.assign(n_new, 0.0);
+}
+
+kernels::PairState ContactStore::pair_state() {
+  return {pairs_.size(), pairs_.data(), eta_.data(), touching_.data(), fx_.data(), fy_.data(),
+          torque_a_.data(), torque_b_.data(), overlap_.data()};
+}
+
+kernels::BoundaryState ContactStore::boundary_state() {
+  return {boundary_eta_.data(), boundary_touching_.data(), boundary_overlap_.data()};
+}
+
+std::size_t ContactStore::touching_pairs() const {
+  return static_cast<std::size_t>(std::count(touching_.begin(), touching_.end(), 1));
+}
+
+std::size_t ContactStore::touching_boundaries() const {
+  return static_cast<std::size_t>(std::count(boundary_touching_.begin(), boundary_touching_.end(), 1));
+}
+
+double ContactStore::elastic_energy(const std::vector<std::uint8_t>& material,
+                                    const kernels::ContactLawTable& laws,
+                                    const std::vector<kernels::PlaneWall>& walls,
+                                    const std::vector<kernels::Roller>& rollers) const {
+  const auto spring = [](const kernels::ContactLaw& l, double xi, double eta) {
+    return 0.5 * l.k * xi * xi + 0.5 * l.k_s * eta * eta;
+  };
+  double e = 0.0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (touching_[k]) e += spring(laws(material[pairs_[k].a], material[pairs_[k].b]), overlap_[k], eta_[k]);
+  // Boundary overlaps are not kept per boundary; the largest one stands for each touching sphere.
+  const std::size_t n = boundary_overlap_.size();
+  for (std::size_t w = 0; w < static_cast<std::size_t>(n_boundaries_); ++w) {
+    const std::uint8_t mw = w < walls.size() ? walls[w].material : rollers[w - walls.size()].material;
+    for (std::size_t i = 0; i < n; ++i)
+      if (boundary_touching_[w * n + i])
+        e += spring(laws(material[i], mw), boundary_overlap_[i], boundary_eta_[w * n + i]);
+  }
+  return e;
+}
+
+double ContactStore::max_overlap() const {
+  const auto m = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  return std::max(m(overlap_), m(boundary_overlap_));
+}
+
+}  // namespace tonerdem

@@ -1,0 +1,49 @@
+#pragma once
+// Contact history and per-contact results. Pair history is keyed by stable sphere IDs (the pair
+// list is sorted by key) and carried over neighbour rebuilds by a merge-join; boundary history is
+// one column of spheres per boundary and moves with the spheres when storage is reordered.
+#include <cstdint>
+#include <vector>
+
+#include "kernels/contact_forces.hpp"
+
+namespace tonerdem {
+
+class ContactStore {
+ public:
+  explicit ContactStore(int n_boundaries = 0) : n_boundaries_(n_boundaries) {}
+
+  /// Replaces the pair list with `fresh` (sorted by key), keeping the springs of listed pairs.
+  void adopt_pairs(std::vector<kernels::SpherePair>&& fresh, std::size_t n_spheres);
+  /// Carries boundary history to a new sphere order: new sphere i was old sphere old_of_new[i].
+  void remap_spheres(const std::vector<std::uint32_t>& old_of_new);
+  void resize_spheres(std::size_t n_spheres);
+
+  kernels::PairState pair_state();
+  kernels::BoundaryState boundary_state();
+  const std::uint32_t* incidence_offsets() const { return offsets_.data(); }
+  const std::uint32_t* incidence_entries() const { return entries_.data(); }
+
+  std::size_t pair_count() const { return pairs_.size(); }
+  std::size_t touching_pairs() const;
+  std::size_t touching_boundaries() const;
+  double max_overlap() const;
+  /// Energy in the springs of touching contacts: sum 1/2 k xi^2 + 1/2 k_s eta^2 [J].
+  double elastic_energy(const std::vector<std::uint8_t>& sphere_material,
+                        const kernels::ContactLawTable& laws,
+                        const std::vector<kernels::PlaneWall>& walls,
+                        const std::vector<kernels::Roller>& rollers) const;
+  const std::vector<kernels::SpherePair>& pairs() const { return pairs_; }
+  const std::vector<double>& pair_eta() const { return eta_; }
+
+ private:
+  int n_boundaries_;
+  std::vector<kernels::SpherePair> pairs_;
+  std::vector<double> eta_, fx_, fy_, torque_a_, torque_b_, overlap_;
+  std::vector<std::uint8_t> touching_;
+  std::vector<std::uint32_t> offsets_, entries_;
+  std::vector<double> boundary_eta_, boundary_overlap_;
+  std::vector<std::uint8_t> boundary_touching_;
+};
+
+}  // namespace tonerdem

@@ -1,0 +1,22 @@
+#pragma once
+// The hex2d peer benchmark (../shared/peers/README.md): discs on a hexagonal lattice in a periodic
+// box, linear spring-dashpot contacts with tangential history, no gravity. Own random draws from
+// the same distributions as the peers' generator.
+#include <cstdint>
+#include <utility>
+
+#include "core/simulation.hpp"
+
+namespace tonerdem {
+
+enum class Hex2dVariant { dense, sparse };
+
+struct Hex2dProblem {
+  ParticleStore particles;
+  SimulationSetup setup;
+  long nx = 0, ny = 0;
+};
+
+Hex2dProblem build_hex2d(Hex2dVariant variant, long n_target, std::uint64_t seed);
+
+}  // namespace tonerdem

@@ -1,0 +1,50 @@
+#pragma once
+// Structure-of-arrays storage of rigid bodies (toner particles) and their spheres. Spheres of one
+// body are contiguous. Kernels receive views (kernels/views.hpp), never this container.
+#include <cstdint>
+#include <vector>
+
+#include "core/cluster_template.hpp"
+#include "kernels/views.hpp"
+
+namespace tonerdem {
+
+enum class BodyIndex : std::uint32_t {};
+enum class SphereIndex : std::uint32_t {};
+
+class ParticleStore {
+ public:
+  // Bodies: pose, velocity, loads, inertia (SI units).
+  std::vector<double> x, y, theta, vx, vy, omega, fx, fy, torque, mass, inv_mass, inv_inertia;
+  std::vector<std::uint32_t> first_sphere, sphere_count, body_id;
+  // Spheres: world state (derived from the body), geometry, loads.
+  std::vector<double> sx, sy, svx, svy, somega, radius, offset_x, offset_y, sfx, sfy, storque;
+  std::vector<std::uint32_t> sphere_id, owner;
+  std::vector<std::uint8_t> material;
+
+  std::size_t body_count() const { return x.size(); }
+  std::size_t sphere_total() const { return sx.size(); }
+
+  /// Adds a body of template t with spheres of radius r, density rho, at pose (px, py, angle) and
+  /// rest. IDs are assigned in order of addition. Returns its storage index.
+  BodyIndex add_body(const ClusterTemplate& t, double r, double rho, std::uint8_t mat, double px,
+                     double py, double angle);
+
+  /// Reorders bodies (and their spheres): new body k is old body order[k]. Returns, for each new
+  /// sphere index, its old index (to carry per-sphere data held elsewhere).
+  std::vector<std::uint32_t> permute_bodies(const std::vector<std::uint32_t>& order);
+
+  kernels::BodyView bodies();
+  kernels::SphereView spheres() const;
+  kernels::SphereKinematics kinematics();
+  kernels::SphereForces sphere_forces();
+
+ private:
+  template <class F>
+  void for_each_body_column(F&& f);
+  template <class F>
+  void for_each_sphere_column(F&& f);
+  std::uint32_t next_body_id_ = 0, next_sphere_id_ = 0;
+};
+
+}  // namespace tonerdem

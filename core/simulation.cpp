@@ -1,0 +1,119 @@
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "kernels/contact_forces.hpp"
+#include "kernels/integrators.hpp"
+#include "kernels/reduce.hpp"
+
+namespace tonerdem {
+
+Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
+    : p_(std::move(particles)),
+      setup_(std::move(setup)),
+      contacts_(static_cast<int>(setup_.walls.size() + setup_.rollers.size())) {
+  if (!(setup_.dt > 0.0)) throw InputError("time step must be positive");
+  if (!(setup_.skin > 0.0)) throw InputError("neighbour skin must be positive");
+  setup_.laws.check_time_step(setup_.dt, setup_.integrator);
+  for (const RollerSpec& r : setup_.rollers)
+    rollers_.push_back({r.cx, r.cy, r.radius, r.omega, 0.0, r.profile.data(),
+                        static_cast<int>(r.profile.size()), r.material});
+  contacts_.resize_spheres(p_.sphere_total());
+  sync_spheres();
+  rebuild();
+  compute_loads(0.0);  // a(0); no history increment for the initial evaluation
+}
+
+void Simulation::step() {
+  auto b = p_.bodies();
+  const bool verlet = setup_.integrator == kernels::Integrator::velocity_verlet;
+  if (verlet) kernels::verlet_kick_drift(b, setup_.dt, setup_.box);
+  sync_spheres();
+  if (needs_rebuild()) rebuild();
+  // Loads at the new positions (Verlet, t_{n+1}) or at the current state (Newmark, t_n).
+  const double t_loads = verlet ? time() + setup_.dt : time();
+  for (kernels::Roller& r : rollers_) r.angle = r.omega * t_loads;
+  compute_loads(setup_.dt);
+  b = p_.bodies();
+  if (verlet)
+    kernels::verlet_kick(b, setup_.dt);
+  else
+    kernels::newmark_advance(b, setup_.dt, setup_.box);
+  ++step_;
+}
+
+void Simulation::sync_spheres() { kernels::sync_spheres(p_.bodies(), p_.kinematics()); }
+
+bool Simulation::needs_rebuild() const {
+  if (setup_.rebuild_every > 0 && step_ % static_cast<std::uint64_t>(setup_.rebuild_every) == 0)
+    return true;
+  if (setup_.keep_x) {
+    const auto [lo, hi] = *setup_.keep_x;
+    for (double xb : p_.x)
+      if (xb < lo || xb > hi) return true;
+  }
+  const double limit = 0.25 * setup_.skin * setup_.skin;  // (skin/2)^2
+  const std::size_t n = p_.sphere_total();
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = setup_.box.dx(p_.sx[i] - x_at_build_[i]);
+    const double dy = setup_.box.dy(p_.sy[i] - y_at_build_[i]);
+    moved = moved || dx * dx + dy * dy > limit;
+  }
+  return moved;
+}
+
+void Simulation::remove_outflow() {
+  if (!setup_.keep_x) return;
+  const auto [lo, hi] = *setup_.keep_x;
+  std::vector<std::uint32_t> keep;
+  keep.reserve(p_.body_count());
+  for (std::uint32_t b = 0; b < p_.body_count(); ++b)
+    if (p_.x[b] >= lo && p_.x[b] <= hi) keep.push_back(b);
+  if (keep.size() == p_.body_count()) return;
+  contacts_.remap_spheres(p_.permute_bodies(keep));
+}
+
+void Simulation::rebuild() {
+  remove_outflow();
+  std::vector<kernels::SpherePair> pairs;
+  kernels::find_pairs(p_.spheres(), setup_.box, setup_.skin, scratch_, pairs);
+  contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());
+  x_at_build_ = p_.sx;
+  y_at_build_ = p_.sy;
+  ++rebuilds_;
+}
+
+void Simulation::compute_loads(double history_dt) {
+  const kernels::SphereView s = p_.spheres();
+  const kernels::ContactLawTable laws = setup_.laws.view();
+  kernels::PairState ps = contacts_.pair_state();
+  kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps);
+  const kernels::SphereForces f = p_.sphere_forces();
+  kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(), ps, f);
+  if (!setup_.walls.empty() || !rollers_.empty())
+    kernels::add_boundary_forces(s, setup_.walls.data(), static_cast<int>(setup_.walls.size()),
+                                 rollers_.data(), static_cast<int>(rollers_.size()), laws,
+                                 history_dt, contacts_.boundary_state(), f);
+  kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
+}
+
+Diagnostics Simulation::diagnostics() const {
+  Diagnostics d;
+  d.time = time();
+  d.bodies = p_.body_count();
+  d.kinetic_energy = kernels::deterministic_sum(p_.body_count(), [this](std::size_t i) {
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+    return 0.5 * p_.mass[i] * v2 + 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
+  });
+  d.elastic_energy = contacts_.elastic_energy(p_.material, setup_.laws.view(), setup_.walls, rollers_);
+  d.pair_contacts = contacts_.touching_pairs();
+  d.boundary_contacts = contacts_.touching_boundaries();
+  d.max_overlap = contacts_.max_overlap();
+  return d;
+}
+
+}  // namespace tonerdem

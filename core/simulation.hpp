@@ -1,0 +1,89 @@
+#pragma once
+// The Simulation owns the state and drives the step pipeline:
+//   integrate (first half) -> sync spheres -> neighbour rebuild if needed -> contact forces ->
+//   body loads -> integrate (second half).
+// Results are bitwise independent of thread count, storage order and rebuild frequency
+// (docs/ARCHITECTURE.md, "Determinism").
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/contact_laws.hpp"
+#include "core/contact_store.hpp"
+#include "core/particle_store.hpp"
+#include "kernels/neighbor_list.hpp"
+
+namespace tonerdem {
+
+struct RollerSpec {
+  double cx = 0.0, cy = 0.0, radius = 0.0;
+  double omega = 0.0;           ///< angular velocity [rad/s], counter-clockwise positive
+  std::uint8_t material = 0;
+  std::vector<double> profile;  ///< radial surface profile over one turn [m] (empty: smooth)
+};
+
+struct SimulationSetup {
+  kernels::PeriodicBox box;
+  std::vector<kernels::PlaneWall> walls;
+  std::vector<RollerSpec> rollers;
+  ContactLaws laws;
+  double gx = 0.0, gy = 0.0;  ///< body acceleration [m/s^2]
+  double dt = 0.0;
+  kernels::Integrator integrator = kernels::Integrator::velocity_verlet;
+  double skin = 0.0;          ///< Verlet skin [m]; rebuild when a sphere moved more than skin/2
+  int rebuild_every = 0;      ///< additionally rebuild every N steps (0: displacement rule only)
+  /// Bodies whose centre leaves [first, second] in x are removed (outflow); none if empty.
+  std::optional<std::pair<double, double>> keep_x;
+};
+
+struct Diagnostics {
+  double time = 0.0;
+  double kinetic_energy = 0.0;     ///< translational + rotational [J]
+  double elastic_energy = 0.0;     ///< stored in the normal and tangential springs [J]
+  std::size_t bodies = 0;
+  std::size_t pair_contacts = 0;
+  std::size_t boundary_contacts = 0;
+  double max_overlap = 0.0;        ///< [m]
+};
+
+class Simulation {
+ public:
+  /// Validates dt against the stability limit (throws InputError) and evaluates initial loads.
+  Simulation(ParticleStore particles, SimulationSetup setup);
+
+  void step();
+  /// Changes the body acceleration from the next step on (a tilting table, a field switched on).
+  void set_body_acceleration(double gx, double gy) {
+    setup_.gx = gx;
+    setup_.gy = gy;
+  }
+  void run(std::uint64_t steps) {
+    for (std::uint64_t k = 0; k < steps; ++k) step();
+  }
+
+  double time() const { return static_cast<double>(step_) * setup_.dt; }
+  std::uint64_t step_count() const { return step_; }
+  std::uint64_t rebuild_count() const { return rebuilds_; }
+  const ParticleStore& particles() const { return p_; }
+  const ContactStore& contacts() const { return contacts_; }
+  const SimulationSetup& setup() const { return setup_; }
+  Diagnostics diagnostics() const;
+
+ private:
+  void sync_spheres();
+  bool needs_rebuild() const;
+  void rebuild();
+  void remove_outflow();
+  void compute_loads(double history_dt);
+
+  ParticleStore p_;
+  SimulationSetup setup_;
+  ContactStore contacts_;
+  std::vector<kernels::Roller> rollers_;
+  kernels::NeighborScratch scratch_;
+  std::vector<double> x_at_build_, y_at_build_;
+  std::uint64_t step_ = 0, rebuilds_ = 0;
+};
+
+}  // namespace tonerdem

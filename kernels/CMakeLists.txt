@@ -1,0 +1,5 @@
+# Stateless data-parallel physics over views. Depends on nothing else of the project.
+file(GLOB_RECURSE kernel_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(tonerdem_kernels STATIC ${kernel_sources})
+target_include_directories(tonerdem_kernels PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tonerdem_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE tonerdem_warnings)

@@ -1,0 +1,143 @@
+#include "kernels/contact_forces.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace tonerdem::kernels {
+
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& st) {
+  const std::size_t n = st.n;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
+    const double dx = box.dx(s.x[b] - s.x[a]), dy = box.dy(s.y[b] - s.y[a]);
+    const double r2 = dx * dx + dy * dy, sum_r = s.radius[a] + s.radius[b];
+    if (r2 >= sum_r * sum_r) {
+      st.eta[k] = 0.0;
+      st.touching[k] = 0;
+      st.fx[k] = st.fy[k] = st.torque_a[k] = st.torque_b[k] = st.overlap[k] = 0.0;
+      continue;
+    }
+    const double r = std::sqrt(r2), inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r;  // from a to b; s = (-ny, nx)
+    const double xi = sum_r - r;
+    const double dvx = s.vx[b] - s.vx[a], dvy = s.vy[b] - s.vy[a];
+    const double v_n = dvx * nx + dvy * ny;
+    // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
+    const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
+    const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
+    const ContactForce f = contact_force(laws(s.material[a], s.material[b]), xi, v_n, v_s, dt, st.eta[k]);
+    // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
+    st.fx[k] = -(f.f_n * nx - f.f_s * ny);
+    st.fy[k] = -(f.f_n * ny + f.f_s * nx);
+    st.torque_a[k] = -l_a * f.f_s;
+    st.torque_b[k] = -l_b * f.f_s;
+    st.touching[k] = 1;
+    st.overlap[k] = xi;
+  }
+}
+
+void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
+                        const std::uint32_t* entries, const PairState& st, SphereForces f) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n_spheres; ++i) {
+    double fx = 0.0, fy = 0.0, tq = 0.0;
+    for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+      const std::uint32_t k = entries[e] >> 1;
+      if (!st.touching[k]) continue;
+      if (entries[e] & 1u) {
+        fx -= st.fx[k];
+        fy -= st.fy[k];
+        tq += st.torque_b[k];
+      } else {
+        fx += st.fx[k];
+        fy += st.fy[k];
+        tq += st.torque_a[k];
+      }
+    }
+    f.fx[i] = fx;
+    f.fy[i] = fy;
+    f.torque[i] = tq;
+  }
+}
+
+namespace {
+
+/// Radial offset of a roller's surface profile at world angle phi (linear interpolation).
+double profile_offset(const Roller& r, double phi) {
+  if (r.profile_n == 0) return 0.0;
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  double u = (phi - r.angle) / two_pi;
+  u = (u - std::floor(u)) * r.profile_n;
+  const int i0 = static_cast<int>(u) % r.profile_n, i1 = (i0 + 1) % r.profile_n;
+  const double t = u - std::floor(u);
+  return (1.0 - t) * r.profile[i0] + t * r.profile[i1];
+}
+
+/// Contact of sphere i with a boundary point: n from the sphere centre towards the boundary,
+/// (ux, uy) the boundary's surface velocity at the contact. Adds to the sphere's loads.
+void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law, double xi,
+                      double nx, double ny, double ux, double uy, double dt, double& eta,
+                      double& fx, double& fy, double& tq) {
+  const double dvx = ux - s.vx[i], dvy = uy - s.vy[i];
+  const double v_n = dvx * nx + dvy * ny;
+  const double lever = s.radius[i] - 0.5 * xi;  // to the middle of the overlap, as for pairs
+  const double v_s = -dvx * ny + dvy * nx - s.omega[i] * lever;
+  const ContactForce f = contact_force(law, xi, v_n, v_s, dt, eta);
+  fx -= f.f_n * nx - f.f_s * ny;
+  fy -= f.f_n * ny + f.f_s * nx;
+  tq -= lever * f.f_s;
+}
+
+}  // namespace
+
+void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
+                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
+                         double dt, BoundaryState st, SphereForces f) {
+  const std::size_t n = s.n;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double fx = 0.0, fy = 0.0, tq = 0.0, max_xi = 0.0;
+    for (int w = 0; w < n_walls + n_rollers; ++w) {
+      const std::size_t h = static_cast<std::size_t>(w) * n + i;
+      double xi, nx, ny, ux, uy;
+      std::uint8_t material;
+      if (w < n_walls) {
+        const PlaneWall& pw = walls[w];
+        xi = s.radius[i] - ((s.x[i] - pw.px) * pw.nx + (s.y[i] - pw.py) * pw.ny);
+        nx = -pw.nx;
+        ny = -pw.ny;
+        ux = pw.ux;
+        uy = pw.uy;
+        material = pw.material;
+      } else {
+        const Roller& rl = rollers[w - n_walls];
+        const double dx = s.x[i] - rl.cx, dy = s.y[i] - rl.cy;
+        const double d = std::sqrt(dx * dx + dy * dy);
+        const double surface = rl.radius + profile_offset(rl, std::atan2(dy, dx));
+        xi = s.radius[i] + surface - d;
+        nx = -dx / d;
+        ny = -dy / d;
+        ux = rl.omega * surface * ny;  // omega z x (surface * (-n))
+        uy = -rl.omega * surface * nx;
+        material = rl.material;
+      }
+      if (xi <= 0.0) {
+        st.eta[h] = 0.0;
+        st.touching[h] = 0;
+        continue;
+      }
+      st.touching[h] = 1;
+      max_xi = std::fmax(max_xi, xi);
+      boundary_contact(s, i, laws(s.material[i], material), xi, nx, ny, ux, uy, dt, st.eta[h], fx,
+                       fy, tq);
+    }
+    f.fx[i] += fx;
+    f.fy[i] += fy;
+    f.torque[i] += tq;
+    st.overlap[i] = max_xi;
+  }
+}
+
+}  // namespace tonerdem::kernels

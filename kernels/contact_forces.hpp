@@ -1,0 +1,75 @@
+#pragma once
+// Contact force kernels: sphere pairs of the Verlet list, and spheres against boundaries of
+// infinite mass (plane walls, rotating rollers). Each kernel writes its own outputs only, so the
+// loops are data-parallel without atomics; forces are summed per sphere in a fixed order
+// (gather_pair_forces), which makes results independent of thread count and storage order.
+#include <cstdint>
+#include <vector>
+
+#include "kernels/contact_law.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/views.hpp"
+
+namespace tonerdem::kernels {
+
+/// Contact laws of all material pairs: law(ma, mb) = laws[ma * n_materials + mb] (symmetric).
+struct ContactLawTable {
+  const ContactLaw* laws = nullptr;
+  int n_materials = 0;
+  const ContactLaw& operator()(std::uint8_t ma, std::uint8_t mb) const {
+    return laws[ma * n_materials + mb];
+  }
+};
+
+/// Per-pair state and results, parallel to the pair list.
+struct PairState {
+  std::size_t n = 0;
+  const SpherePair* pairs = nullptr;
+  double* __restrict eta = nullptr;        ///< tangential spring (history) [m]
+  std::uint8_t* __restrict touching = nullptr;
+  double* __restrict fx = nullptr;         ///< force on side a [N] (side b gets -f)
+  double* __restrict fy = nullptr;
+  double* __restrict torque_a = nullptr;   ///< [N m]
+  double* __restrict torque_b = nullptr;
+  double* __restrict overlap = nullptr;    ///< xi, 0 when apart [m]
+};
+
+/// Evaluates every listed pair; contacts that ended have their history reset to 0.
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& state);
+
+/// f[i] = sum over the pairs of sphere i, in increasing partner ID (overwrites f).
+void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
+                        const std::uint32_t* entries, const PairState& state, SphereForces f);
+
+/// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
+struct PlaneWall {
+  double px = 0.0, py = 0.0, nx = 0.0, ny = 1.0;
+  double ux = 0.0, uy = 0.0;
+  std::uint8_t material = 0;
+};
+
+/// Rotating rigid cylinder with particles outside it. Surface speed omega * radius.
+/// Optional radial surface profile (the "dredger profile" hook): `profile` holds profile_n radial
+/// offsets [m] sampled uniformly over one turn in the roller's own frame, interpolated linearly;
+/// `angle` is the roller's rotation angle at the current time.
+struct Roller {
+  double cx = 0.0, cy = 0.0, radius = 0.0, omega = 0.0, angle = 0.0;
+  const double* profile = nullptr;
+  int profile_n = 0;
+  std::uint8_t material = 0;
+};
+
+/// Boundary contact state: one history column of n spheres per boundary (walls first, then rollers).
+struct BoundaryState {
+  double* __restrict eta = nullptr;
+  std::uint8_t* __restrict touching = nullptr;
+  double* __restrict overlap = nullptr;  ///< per sphere: the largest boundary overlap [m]
+};
+
+/// Adds the boundary contact forces to f, boundary by boundary in a fixed order.
+void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
+                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
+                         double dt, BoundaryState state, SphereForces f);
+
+}  // namespace tonerdem::kernels

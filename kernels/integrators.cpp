@@ -1,0 +1,98 @@
+#include "kernels/integrators.hpp"
+
+#include <cmath>
+
+namespace tonerdem::kernels {
+
+void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box) {
+  const double h2 = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    b.vx[i] += h2 * b.fx[i] * b.inv_mass[i];
+    b.vy[i] += h2 * b.fy[i] * b.inv_mass[i];
+    b.omega[i] += h2 * b.torque[i] * b.inv_inertia[i];
+    b.x[i] = PeriodicBox::wrap(b.x[i] + dt * b.vx[i], box.origin_x, box.period_x);
+    b.y[i] = PeriodicBox::wrap(b.y[i] + dt * b.vy[i], box.origin_y, box.period_y);
+    b.theta[i] += dt * b.omega[i];
+  }
+}
+
+void verlet_kick(BodyView b, double dt) {
+  const double h2 = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    b.vx[i] += h2 * b.fx[i] * b.inv_mass[i];
+    b.vy[i] += h2 * b.fy[i] * b.inv_mass[i];
+    b.omega[i] += h2 * b.torque[i] * b.inv_inertia[i];
+  }
+}
+
+void newmark_advance(BodyView b, double dt, const PeriodicBox& box) {
+  const double hh = 0.5 * dt * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    const double ax = b.fx[i] * b.inv_mass[i], ay = b.fy[i] * b.inv_mass[i];
+    const double alpha = b.torque[i] * b.inv_inertia[i];
+    b.x[i] = PeriodicBox::wrap(b.x[i] + dt * b.vx[i] + hh * ax, box.origin_x, box.period_x);
+    b.y[i] = PeriodicBox::wrap(b.y[i] + dt * b.vy[i] + hh * ay, box.origin_y, box.period_y);
+    b.theta[i] += dt * b.omega[i] + hh * alpha;
+    b.vx[i] += dt * ax;
+    b.vy[i] += dt * ay;
+    b.omega[i] += dt * alpha;
+  }
+}
+
+void sync_spheres(const BodyView& b, SphereKinematics s) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    const std::uint32_t f0 = b.first_sphere[i];
+    if (b.sphere_count[i] == 1 && s.offset_x[f0] == 0.0 && s.offset_y[f0] == 0.0) {
+      s.x[f0] = b.x[i];  // single sphere at the centre of mass: no trigonometry
+      s.y[f0] = b.y[i];
+      s.vx[f0] = b.vx[i];
+      s.vy[f0] = b.vy[i];
+      s.omega[f0] = b.omega[i];
+      continue;
+    }
+    const double c = std::cos(b.theta[i]), sn = std::sin(b.theta[i]);
+    const std::uint32_t first = b.first_sphere[i], last = first + b.sphere_count[i];
+    for (std::uint32_t k = first; k < last; ++k) {
+      const double rx = c * s.offset_x[k] - sn * s.offset_y[k];
+      const double ry = sn * s.offset_x[k] + c * s.offset_y[k];
+      s.x[k] = b.x[i] + rx;
+      s.y[k] = b.y[i] + ry;
+      s.vx[k] = b.vx[i] - b.omega[i] * ry;
+      s.vy[k] = b.vy[i] + b.omega[i] * rx;
+      s.omega[k] = b.omega[i];
+    }
+  }
+}
+
+void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
+                       double gy) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    const std::uint32_t f0 = b.first_sphere[i];
+    if (b.sphere_count[i] == 1 && s.offset_x[f0] == 0.0 && s.offset_y[f0] == 0.0) {
+      b.fx[i] = b.mass[i] * gx + f.fx[f0];
+      b.fy[i] = b.mass[i] * gy + f.fy[f0];
+      b.torque[i] = 0.0 + f.torque[f0];
+      continue;
+    }
+    const double c = std::cos(b.theta[i]), sn = std::sin(b.theta[i]);
+    double fx = b.mass[i] * gx, fy = b.mass[i] * gy, tq = 0.0;
+    const std::uint32_t first = b.first_sphere[i], last = first + b.sphere_count[i];
+    for (std::uint32_t k = first; k < last; ++k) {
+      const double rx = c * s.offset_x[k] - sn * s.offset_y[k];
+      const double ry = sn * s.offset_x[k] + c * s.offset_y[k];
+      fx += f.fx[k];
+      fy += f.fy[k];
+      tq += f.torque[k] + rx * f.fy[k] - ry * f.fx[k];
+    }
+    b.fx[i] = fx;
+    b.fy[i] = fy;
+    b.torque[i] = tq;
+  }
+}
+
+}  // namespace tonerdem::kernels

@@ -1,0 +1,25 @@
+#pragma once
+// Rigid-body time integration in the plane (x, y, theta) and the body <-> sphere mappings.
+//
+// Velocity Verlet (default):       v += h/2 a;  x += h v;  [forces];  v += h/2 a
+// Newmark purely explicit (eq. 3.6): [forces at (x_n, v_n)];  x += h v + h^2/2 a;  v += h a
+// Angular coordinates follow the same scheme with alpha = M / I.
+#include "kernels/views.hpp"
+
+namespace tonerdem::kernels {
+
+/// Verlet first half: half kick with the current loads, then drift; wraps periodic coordinates.
+void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box);
+/// Verlet second half: half kick with the new loads.
+void verlet_kick(BodyView b, double dt);
+/// One Newmark purely explicit step with the loads evaluated at (x_n, v_n).
+void newmark_advance(BodyView b, double dt, const PeriodicBox& box);
+
+/// World position, velocity and spin of every sphere from its body's pose and velocity.
+void sync_spheres(const BodyView& b, SphereKinematics s);
+
+/// Body loads from sphere loads: F = sum f + m g, M = sum (t + r x f), r = R(theta) offset.
+void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
+                       double gy);
+
+}  // namespace tonerdem::kernels

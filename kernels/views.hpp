@@ -1,0 +1,80 @@
+#pragma once
+// Small trivially-copyable views over the structure-of-arrays stores of core/. Kernels take these,
+// never the containers, so the storage layout can change (AoSoA, GPU) touching only core/.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace tonerdem::kernels {
+
+/// Periodic box: a dimension with period > 0 is periodic (minimum image), 0 means open.
+struct PeriodicBox {
+  double origin_x = 0.0, origin_y = 0.0;
+  double period_x = 0.0, period_y = 0.0;
+
+  /// Minimum-image difference along one dimension.
+  static double min_image(double d, double period) {
+    return period > 0.0 ? d - period * std::nearbyint(d / period) : d;
+  }
+  double dx(double d) const { return min_image(d, period_x); }
+  double dy(double d) const { return min_image(d, period_y); }
+  /// Wraps a coordinate into [origin, origin + period).
+  static double wrap(double x, double origin, double period) {
+    if (period <= 0.0) return x;
+    const double w = x - period * std::floor((x - origin) / period);
+    return w < origin + period ? w : w - period;  // guards the round-up case w == origin + period
+  }
+};
+
+/// Spheres: the contact-bearing components of the rigid bodies.
+struct SphereView {
+  std::size_t n = 0;
+  const double* __restrict x = nullptr;
+  const double* __restrict y = nullptr;
+  const double* __restrict vx = nullptr;
+  const double* __restrict vy = nullptr;
+  const double* __restrict omega = nullptr;
+  const double* __restrict radius = nullptr;
+  const std::uint32_t* __restrict id = nullptr;    ///< stable sphere ID (contact-history key)
+  const std::uint32_t* __restrict body = nullptr;  ///< owner body (storage index)
+  const std::uint8_t* __restrict material = nullptr;
+};
+
+/// Per-sphere force and torque accumulators (z torque in the plane).
+struct SphereForces {
+  double* __restrict fx = nullptr;
+  double* __restrict fy = nullptr;
+  double* __restrict torque = nullptr;
+};
+
+/// Rigid bodies (toner particles): planar pose, velocity, loads and inverse inertia.
+struct BodyView {
+  std::size_t n = 0;
+  double* __restrict x = nullptr;
+  double* __restrict y = nullptr;
+  double* __restrict theta = nullptr;
+  double* __restrict vx = nullptr;
+  double* __restrict vy = nullptr;
+  double* __restrict omega = nullptr;
+  double* __restrict fx = nullptr;
+  double* __restrict fy = nullptr;
+  double* __restrict torque = nullptr;
+  const double* __restrict mass = nullptr;
+  const double* __restrict inv_mass = nullptr;
+  const double* __restrict inv_inertia = nullptr;
+  const std::uint32_t* __restrict first_sphere = nullptr;
+  const std::uint32_t* __restrict sphere_count = nullptr;
+};
+
+/// Sphere geometry inside its body: offset in the body frame and the writable world state.
+struct SphereKinematics {
+  const double* __restrict offset_x = nullptr;
+  const double* __restrict offset_y = nullptr;
+  double* __restrict x = nullptr;
+  double* __restrict y = nullptr;
+  double* __restrict vx = nullptr;
+  double* __restrict vy = nullptr;
+  double* __restrict omega = nullptr;
+};
+
+}  // namespace tonerdem::kernels

@@ -1,0 +1,89 @@
+// Bitwise-identical trajectories whatever the rebuild frequency, storage order or thread count.
+#include <omp.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <map>
+#include <numeric>
+
+#include "core/hex2d.hpp"
+#include "support/systems.hpp"
+
+using namespace tonerdem;
+
+namespace {
+
+struct BodyState {
+  double x, y, theta, vx, vy, omega;
+  bool operator==(const BodyState&) const = default;
+};
+using Trajectory = std::map<std::uint32_t, BodyState>;  // by stable body ID
+
+Trajectory state_by_id(const ParticleStore& p) {
+  Trajectory t;
+  for (std::size_t i = 0; i < p.body_count(); ++i)
+    t[p.body_id[i]] = {p.x[i], p.y[i], p.theta[i], p.vx[i], p.vy[i], p.omega[i]};
+  return t;
+}
+
+/// Reverses-and-interleaves the body order: a permutation far from the identity.
+void shuffle_storage(ParticleStore& p) {
+  std::vector<std::uint32_t> order(p.body_count());
+  std::iota(order.begin(), order.end(), 0u);
+  std::reverse(order.begin(), order.end());
+  std::stable_partition(order.begin(), order.end(), [](std::uint32_t i) { return i % 3 == 1; });
+  p.permute_bodies(order);
+}
+
+struct Variant {
+  int rebuild_every = 0;
+  bool shuffled = false;
+  int threads = 1;
+};
+
+Trajectory run_hex2d(const Variant& v, std::uint64_t steps) {
+  omp_set_num_threads(v.threads);
+  Hex2dProblem h = build_hex2d(Hex2dVariant::dense, 400, 3);
+  h.setup.rebuild_every = v.rebuild_every;
+  if (v.shuffled) shuffle_storage(h.particles);
+  Simulation sim(std::move(h.particles), std::move(h.setup));
+  sim.run(steps);
+  if (v.rebuild_every > 0) REQUIRE(sim.rebuild_count() >= steps / static_cast<std::uint64_t>(v.rebuild_every));
+  return state_by_id(sim.particles());
+}
+
+Trajectory run_gas(const Variant& v, std::uint64_t steps) {
+  omp_set_num_threads(v.threads);
+  testing::GasOptions o;
+  o.count = 30;
+  Simulation base = testing::make_cluster_gas(o);
+  ParticleStore p = base.particles();
+  SimulationSetup s = base.setup();
+  s.rebuild_every = v.rebuild_every;
+  if (v.shuffled) shuffle_storage(p);
+  Simulation sim(std::move(p), std::move(s));
+  sim.run(steps);
+  return state_by_id(sim.particles());
+}
+
+}  // namespace
+
+TEST_CASE("hex2d trajectories are bitwise identical across rebuilds, storage order, threads",
+          "[determinism]") {
+  const Trajectory reference = run_hex2d({}, 3000);
+  CHECK(run_hex2d({1, false, 1}, 3000) == reference);
+  CHECK(run_hex2d({20, false, 1}, 3000) == reference);
+  CHECK(run_hex2d({0, true, 1}, 3000) == reference);
+  CHECK(run_hex2d({0, false, 2}, 3000) == reference);
+  CHECK(run_hex2d({7, true, 2}, 3000) == reference);
+}
+
+TEST_CASE("clustered-particle trajectories are bitwise identical across rebuilds, storage order, "
+          "threads",
+          "[determinism]") {
+  const Trajectory reference = run_gas({}, 5000);
+  CHECK(run_gas({1, false, 1}, 5000) == reference);
+  CHECK(run_gas({20, false, 1}, 5000) == reference);
+  CHECK(run_gas({0, true, 1}, 5000) == reference);
+  CHECK(run_gas({0, false, 2}, 5000) == reference);
+}
