@@ -66,7 +66,7 @@ SeriesValue series(const Bispherical& b) {
   return {2.0 * f.value(), 2.0 * df.value()};
 }
 
-/// The series need ~40/sqrt(2 d/R) terms: below d/R = 1e-12 (3e7 terms) use the table's
+/// The series need ~44/sqrt(2 d/R) terms: below d/R = 1e-12 (3e7 terms) use the table's
 /// near-contact expansion instead.
 void require_geometry(double R, double d, const char* who) {
   if (!(R > 0.0) || !(d > 0.0) || !std::isfinite(R) || !std::isfinite(d))

@@ -7,11 +7,12 @@
 // h = R + d centre height, cosh(alpha) = h/R (bispherical coordinate of the sphere surface, the
 // paper's eta_0), a = R sinh(alpha) = sqrt(d (d + 2R)) (the paper's focal distance a).
 //
-// The force is F = pi eps0 V^2 f(x) with a dimensionless f that depends on x alone (F/(eps0 V^2)
-// is dimensionless, so no length scale but R can enter). Limits:
-//   x -> 0:   f = 1/x + ln(x)/3 + c0 + O(x ln x),  c0 = -0.5048  (F -> pi eps0 V^2 R/d),
+// The force is F = pi eps0 V^2 f(x): F/(eps0 V^2) is dimensionless and, in vacuum, the lengths
+// R and d are the only parameters, so f depends on x = d/R alone. Limits:
+//   x -> 0:   f = 1/x + ln(x)/3 + c0 + O(x ln x),  c0 = -0.50475 (F -> pi eps0 V^2 R/d),
 //   x -> inf: f = u^2 + u^3 + 3/4 u^4 + ...,  u = 1/(1 + x)   (F -> pi eps0 V^2 R^2/(d+R)^2).
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 namespace tonerdem::kernels {
@@ -29,7 +30,7 @@ double sphere_plane_capacitance(double R, double d);
 /// F = -(V^2/2) dC/dd, differentiating the capacitance series above term by term:
 ///   F = 2 pi eps0 V^2 sum_{n>=2} (n coth(n alpha) - coth(alpha)) / sinh(n alpha)
 /// (the n = 1 term vanishes; every term is positive). Summed until the geometric tail is below
-/// 1e-17 of the sum, which takes about 40/sqrt(2 d/R) terms near contact (~900 at d/R = 1e-3).
+/// 1e-17 of the sum: about 44/sqrt(2 d/R) terms near contact (974 at d/R = 1e-3, 33 at 1).
 /// This equals the paper's bispherical solution (eq. 6.22) integrated with the correct surface
 /// pressure sigma^2/(2 eps0): the paper's eq. 6.30 prints 4 pi eps0 V^2 (F_2 + F_3), which is
 /// -2 times this force. Requires R > 0, d >= 1e-12 R (throws std::invalid_argument otherwise).
@@ -42,7 +43,7 @@ double sphere_plane_force_series(double R, double d, double V);
 /// Iterated until the remaining charge is below 1e-17 of the total; the force is the Coulomb
 /// attraction between the sphere's charges and the plane's images,
 ///   F = sum_k sum_l q_k q_l / (4 pi eps0 (s_k + s_l)^2).
-/// Cost grows as (d/R)^-1 (a double sum over ~40/sqrt(2 d/R) images): a reference, not a kernel.
+/// Cost grows as (d/R)^-1 (a double sum over ~44/sqrt(2 d/R) images): a reference, not a kernel.
 /// Requires R > 0, d >= 1e-6 R (throws std::invalid_argument otherwise).
 double sphere_plane_force_images(double R, double d, double V);
 
@@ -51,12 +52,12 @@ double sphere_plane_dimensionless_force(double x);
 
 /// Precomputed f(x) for the hot loop: cubic Hermite interpolation of ln f against ln x on
 /// log-spaced nodes, with exact node slopes d ln f / d ln x from the differentiated series.
-/// Outside [x_min, x_max] it uses the limits, matched to the end nodes:
+/// Outside [x_min, x_max] it uses the limits:
 ///   x < x_min:  f = 1/x + ln(x)/3 + c,  c chosen so that f is continuous at x_min
-///               (relative error below 1e-8 for x_min = 1e-4);
+///               (relative error below 1e-9 for x_min = 1e-4, measured);
 ///   x > x_max:  the large-distance expansion f = sum_{k=2}^{12} c_k u^k, u = 1/(1+x)
 ///               (coefficients from the series in q = exp(-alpha); truncation error ~u^11,
-///               below 1e-20 for x_max = 1e2).
+///               below 1e-20 for x_max = 1e2; it meets the table within rounding).
 /// Measured interpolation error with the defaults: docs/physics-fields.md §1.4.
 class SpherePlaneForceTable {
  public:
@@ -78,7 +79,7 @@ class SpherePlaneForceTable {
   std::size_t size() const { return ln_f_.size(); }
 
  private:
-  static constexpr double kPiEpsilon0 = 3.141592653589793 * kEpsilon0;
+  static constexpr double kPiEpsilon0 = std::numbers::pi * kEpsilon0;
   double x_min_, x_max_;
   double ln_x_min_, step_, inv_step_;
   double near_shift_;          ///< c of the x < x_min continuation

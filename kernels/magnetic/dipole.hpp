@@ -7,7 +7,7 @@
 namespace tonerdem::kernels::magnetic {
 
 /// Vacuum permeability [H/m], the classical SI value 4 pi 1e-7 exactly. CODATA 2018 (after the
-/// 2019 SI redefinition) gives 1.25663706212e-6, larger by 5.5e-10 relative: far below every
+/// 2019 SI redefinition) gives 1.25663706212e-6, larger by 5.4e-10 relative: far below every
 /// other uncertainty of the model.
 inline constexpr double kMu0 = 4.0e-7 * std::numbers::pi;
 

@@ -82,7 +82,7 @@ TEST_CASE("dipole pair forces obey Newton's third law", "[dipole]") {
     const Vec2 fji = dipole_pair_force(mj, mi, {-r.x, -r.y});
     max_err = std::max(max_err, diff(fij, {-fji.x, -fji.y}) / norm(fij));
   }
-  INFO("measured: third-law residual |F_ij + F_ji|/|F_ij| max = " << max_err);
+  INFO("measured: third-law residual = " << max_err);
   CHECK(max_err < 1e-14);
 }
 
@@ -105,7 +105,7 @@ TEST_CASE("closed-form pair force equals (m_i . grad) B_j by finite differences"
     max_err = std::max(max_err, diff(f, fd) / norm(f));
     CHECK(diff(dipole_force(mi, dipole_field_gradient(mj, r)), f) < 1e-14 * norm(f));
   }
-  INFO("measured: pair force vs FD (m_i.grad)B_j, max rel = " << max_err);
+  INFO("measured: pair force vs FD = " << max_err);
   CHECK(max_err < 1e-6);  // the stencil's truncation error ~h^4, measured ~1e-10
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("closed-form field gradient equals finite differences of the 3-D field
     // In the plane, the in-plane divergence is not zero: it is -dBz/dz.
     CHECK(std::abs(g.xx + g.yy + g.zz) < 1e-14 * frobenius(fd));
   }
-  INFO("measured: 3x3 gradient vs FD, max rel (Frobenius) = " << max_err);
+  INFO("measured: dipole gradient vs FD = " << max_err);
   CHECK(max_err < 1e-8);
 }
 
@@ -145,8 +145,7 @@ TEST_CASE("the dipole field is divergence- and curl-free off the plane too", "[d
                                   std::pow(g[1][0] - g[0][1], 2));
     max_curl = std::max(max_curl, curl / scale);
   }
-  INFO("measured: 3-D div B / |grad B| max = " << max_div
-                                               << ", |curl B| / |grad B| max = " << max_curl);
+  INFO("measured: dipole div = " << max_div << ", curl = " << max_curl);
   CHECK(max_div < 1e-8);
   CHECK(max_curl < 1e-8);
 }

@@ -80,7 +80,7 @@ TEST_CASE("magnet field is divergence- and curl-free outside the magnets", "[mag
     max_div = std::max(max_div, std::abs(g.xx + g.yy) / norm(g));
     max_curl = std::max(max_curl, std::abs(g.yx - g.xy) / norm(g));
   }
-  INFO("measured: div B / |grad B| max = " << max_div << ", curl B / |grad B| max = " << max_curl);
+  INFO("measured: magnet div = " << max_div << ", curl = " << max_curl);
   CHECK(max_div < 1e-6);
   CHECK(max_curl < 1e-6);
 }
@@ -94,7 +94,7 @@ TEST_CASE("closed-form magnet gradient equals finite differences of B", "[magnet
     const FieldGradient d{g.xx - fd.xx, g.xy - fd.xy, g.yx - fd.yx, g.yy - fd.yy, 0.0};
     max_err = std::max(max_err, norm(d) / norm(g));
   }
-  INFO("measured: closed-form gradient vs FD, max rel = " << max_err);
+  INFO("measured: magnet gradient vs FD = " << max_err);
   CHECK(max_err < 1e-6);
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("surface-charge field equals the volume integral of the dipole density
     const Vec2 quad{sum.x * cell, sum.y * cell};
     max_err = std::max(max_err, diff(magnet_field({&blk, 1}, p).b, quad) / norm(quad));
   }
-  INFO("measured: surface charges vs volume integral, max rel = " << max_err);
+  INFO("measured: surface vs volume integral = " << max_err);
   CHECK(max_err < 1e-6);
 }
 
@@ -141,7 +141,7 @@ TEST_CASE("far field of a block approaches the 2-D line dipole M * area", "[magn
       const Vec2 ref = line_dipole_b(moment, r);
       dev = std::max(dev, diff(magnet_field({&blk, 1}, r).b, ref) / norm(ref));
     }
-    INFO("measured: far field vs line dipole at dist " << dist << " m, max rel = " << dev);
+    INFO("measured: far field at " << dist << " m = " << dev);
     CHECK(dev < 0.3 * prev);  // the octupole correction falls as (size/dist)^2: x4 per doubling
     prev = dev;
   }

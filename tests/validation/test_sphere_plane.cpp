@@ -31,7 +31,7 @@ TEST_CASE("series and image charges agree for d/R in [1e-3, 1e2]", "[sphere-plan
     max_err = std::max(
         max_err, rel_diff(sphere_plane_force_images(R, d, V), sphere_plane_force_series(R, d, V)));
   }
-  INFO("measured: series vs images, max rel over 81 points = " << max_err);
+  INFO("measured: series vs images = " << max_err);
   CHECK(max_err < 1e-10);  // the brief asks for 1e-6; measured ~5e-15
 }
 
@@ -78,7 +78,7 @@ TEST_CASE("near contact the force approaches pi eps0 V^2 R/d", "[sphere-plane]")
     const double x = std::pow(10.0, -e);
     const double f = sphere_plane_dimensionless_force(x);
     const double deviation = f * x - 1.0;
-    INFO("measured: near limit at d/R = " << x << ": F/(pi eps0 V^2 R/d) - 1 = " << deviation);
+    INFO("measured: near limit, d/R = " << x << ": " << deviation);
     CHECK(deviation < 0.0);
     CHECK(-deviation < x * (std::log(1.0 / x) / 3.0 + 1.0));
     const double g = f - 1.0 / x - std::log(x) / 3.0;
@@ -92,14 +92,15 @@ TEST_CASE("far away the force approaches pi eps0 V^2 R^2/(d+R)^2", "[sphere-plan
   for (double x : {1e1, 1e2, 1e3, 1e4, 1e5, 1e6}) {
     const double u = 1.0 / (1.0 + x);
     const double deviation = sphere_plane_dimensionless_force(x) / (u * u) - 1.0;
-    INFO("measured: far limit at d/R = " << x
-                                         << ": F/(pi eps0 V^2 R^2/(d+R)^2) - 1 = " << deviation);
+    INFO("measured: far limit, d/R = " << x << ": " << deviation);
     CHECK(std::abs(deviation / u - 1.0) < u);
   }
 }
 
-TEST_CASE("interpolation table matches the series between its nodes", "[sphere-plane]") {
-  const SpherePlaneForceTable table;
+namespace {
+
+/// Largest relative error of the table against the series at 3 points inside every interval.
+double table_error(const SpherePlaneForceTable& table) {
   const double ln_lo = std::log(table.x_min()), ln_hi = std::log(table.x_max());
   const auto intervals = static_cast<int>(table.size()) - 1;
   double max_err = 0.0;
@@ -110,9 +111,22 @@ TEST_CASE("interpolation table matches the series between its nodes", "[sphere-p
           std::max(max_err, rel_diff(table.dimensionless(x), sphere_plane_dimensionless_force(x)));
     }
   }
-  INFO("measured: table vs series between nodes, max rel = " << max_err << " (" << table.size()
-                                                             << " nodes)");
-  CHECK(max_err < 1e-7);  // the brief's bound is 1e-4; measured ~1e-8
+  return max_err;
+}
+
+}  // namespace
+
+TEST_CASE("interpolation table matches the series between its nodes", "[sphere-plane]") {
+  const SpherePlaneForceTable table;  // 32 nodes per decade
+  const double err32 = table_error(table);
+  INFO("measured: table vs series = " << err32 << " (" << table.size() << " nodes)");
+  CHECK(err32 < 1e-7);  // the brief's bound is 1e-4; measured ~1e-8
+  // Cubic Hermite with exact slopes converges as step^4: x16 per halving of the step.
+  const double err8 = table_error(SpherePlaneForceTable(8));
+  const double err16 = table_error(SpherePlaneForceTable(16));
+  INFO("measured: 8/decade " << err8 << ", 16/decade " << err16);
+  CHECK(err8 / err16 > 10.0);
+  CHECK(err16 / err32 > 10.0);
   // Nodes themselves and the force in SI units.
   CHECK(rel_diff(table.force(3e-6, 3e-6 * table.x_min(), 40.0),
                  sphere_plane_force_series(3e-6, 3e-6 * table.x_min(), 40.0)) < 1e-14);
@@ -131,8 +145,7 @@ TEST_CASE("interpolation table continues with the limits outside its range", "[s
     above = std::max(above,
                      rel_diff(table.dimensionless(x_hi), sphere_plane_dimensionless_force(x_hi)));
   }
-  INFO("measured: continuation vs series, below range max rel = " << below
-                                                                  << ", above = " << above);
+  INFO("measured: below range = " << below << ", above = " << above);
   CHECK(below < 1e-8);
   CHECK(above < 1e-13);
 }
