@@ -16,7 +16,7 @@ struct Hex2dOptions {
   std::string variant = "dense";
   long n = 10000, steps = 5000, warmup = 200;
   int threads = 1;
-  std::uint64_t seed = 20240611;
+  std::uint64_t seed = hex2d_default_seed;
 };
 
 void run_hex2d(const Hex2dOptions& o) {

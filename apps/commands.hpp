@@ -9,5 +9,6 @@ void register_config(CLI::App& app);
 void register_run(CLI::App& app);
 void register_collide(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_forces(CLI::App& app);
 
 }  // namespace tonerdem::cli

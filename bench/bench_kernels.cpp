@@ -29,7 +29,7 @@
 namespace tonerdem {
 namespace {
 
-constexpr std::uint64_t hex2d_seed = 20240611;  // the default of `tonerdem bench hex2d`
+constexpr std::uint64_t hex2d_seed = tonerdem::hex2d_default_seed;
 constexpr std::uint64_t warmup_steps = 200;     // as the peer benchmark's warm-up
 
 /// The dense hex2d state after the warm-up: particles, setup, pair list and its history.

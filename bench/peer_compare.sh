@@ -122,7 +122,7 @@ run_tonerdem() {
   pss=$(field particle_steps_per_s "$line")
   cpp=$(field contacts_per_particle "$line")
   n=$(field N "$line")
-  [ -n "$pss" ] && [ -n "$n" ] || die "cannot parse tonerdem's output: '$line'"
+  if [ -z "$pss" ] || [ -z "$n" ]; then die "cannot parse tonerdem's output: '$line'"; fi
   log "run engine=tonerdem variant=$1 rep=$4 loadavg=$(cut -d' ' -f1 /proc/loadavg) | $line"
   sed 's/^/  tonerdem stderr: /' "$err" >>"$LOGFILE"
   echo "$pss ${cpp:-nan} $n" >>"$TMP/td"
@@ -140,7 +140,7 @@ run_lammps() {
   line=$(grep -m1 '^hex2d ' "$out" || true)
   pss=$(field particle_steps_per_s "$line")
   n=$(field N "$line")
-  [ -n "$pss" ] && [ -n "$n" ] || die "cannot parse LAMMPS's output: '$line'"
+  if [ -z "$pss" ] || [ -z "$n" ]; then die "cannot parse LAMMPS's output: '$line'"; fi
   # "# contacts/particle: after warm-up X, after timed run Y; ..." (the timed-run figure)
   cpp=$(sed -n 's/.*after timed run \([^;,]*\).*/\1/p' "$err" | head -n 1)
   log "run engine=lammps variant=$1 rep=$4 loadavg=$(cut -d' ' -f1 /proc/loadavg) | $line contacts_per_particle=${cpp:-?}"

@@ -17,6 +17,9 @@ struct Hex2dProblem {
   long nx = 0, ny = 0;
 };
 
+/// The seed of the peers' generator (gen_hex2d.py), used by default.
+inline constexpr std::uint64_t hex2d_default_seed = 20240611;
+
 Hex2dProblem build_hex2d(Hex2dVariant variant, long n_target, std::uint64_t seed);
 
 }  // namespace tonerdem

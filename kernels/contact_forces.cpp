@@ -5,8 +5,11 @@
 
 namespace tonerdem::kernels {
 
-void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
-                         double dt, PairState& st) {
+namespace {
+
+/// The pair loop; `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one).
+template <class LawOf>
+void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt, PairState& st) {
   const std::size_t n = st.n;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
@@ -27,7 +30,7 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
     // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
     const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
     const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
-    const ContactForce f = contact_force(laws(s.material[a], s.material[b]), xi, v_n, v_s, dt, st.eta[k]);
+    const ContactForce f = contact_force(law_of(a, b), xi, v_n, v_s, dt, st.eta[k]);
     // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
     st.fx[k] = -(f.f_n * nx - f.f_s * ny);
     st.fy[k] = -(f.f_n * ny + f.f_s * nx);
@@ -35,6 +38,22 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
     st.torque_b[k] = -l_b * f.f_s;
     st.touching[k] = 1;
     st.overlap[k] = xi;
+  }
+}
+
+}  // namespace
+
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& st) {
+  bool uniform = true;
+  for (std::size_t i = 1; i < s.n && uniform; ++i) uniform = s.material[i] == s.material[0];
+  if (uniform && s.n > 0) {
+    const ContactLaw law = laws(s.material[0], s.material[0]);
+    pair_loop(s, box, [&law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
+  } else {
+    pair_loop(s, box, [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
+      return laws(s.material[a], s.material[b]);
+    }, dt, st);
   }
 }
 

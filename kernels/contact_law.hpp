@@ -34,7 +34,8 @@ struct ContactForce {
 inline ContactForce contact_force(const ContactLaw& law, double xi, double v_n, double v_s,
                                   double dt, double& eta) {
   ContactForce f;
-  f.f_n = std::fmax(0.0, law.k * xi - law.gamma * v_n);
+  const double f_n = law.k * xi - law.gamma * v_n;
+  f.f_n = f_n > 0.0 ? f_n : 0.0;
   eta += v_s * dt;
   double trial = -law.k_s * eta - law.gamma_s * v_s;
   const double cap = law.mu_s * f.f_n;

@@ -1,7 +1,6 @@
 #pragma once
 // Small trivially-copyable views over the structure-of-arrays stores of core/. Kernels take these,
 // never the containers, so the storage layout can change (AoSoA, GPU) touching only core/.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -12,17 +11,26 @@ struct PeriodicBox {
   double origin_x = 0.0, origin_y = 0.0;
   double period_x = 0.0, period_y = 0.0;
 
-  /// Minimum-image difference along one dimension.
+  /// Minimum-image difference along one dimension, for |d| < 1.5 period (positions are wrapped
+  /// every step and clustered spheres lie within a particle size of their wrapped body).
   static double min_image(double d, double period) {
-    return period > 0.0 ? d - period * std::nearbyint(d / period) : d;
+    if (period > 0.0) {
+      if (d > 0.5 * period) return d - period;
+      if (d < -0.5 * period) return d + period;
+    }
+    return d;
   }
   double dx(double d) const { return min_image(d, period_x); }
   double dy(double d) const { return min_image(d, period_y); }
-  /// Wraps a coordinate into [origin, origin + period).
+  /// Wraps a coordinate into [origin, origin + period), for a coordinate that moved by less than a
+  /// period since it was last wrapped (one time step).
   static double wrap(double x, double origin, double period) {
     if (period <= 0.0) return x;
-    const double w = x - period * std::floor((x - origin) / period);
-    return w < origin + period ? w : w - period;  // guards the round-up case w == origin + period
+    if (x < origin) {
+      const double w = x + period;
+      return w < origin + period ? w : origin;  // guards the round-up case w == origin + period
+    }
+    return x >= origin + period ? x - period : x;
   }
 };
 

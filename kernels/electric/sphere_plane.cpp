@@ -164,7 +164,7 @@ SpherePlaneForceTable::SpherePlaneForceTable(int nodes_per_decade, double x_min,
 }
 
 double SpherePlaneForceTable::dimensionless(double x) const {
-  if (x < x_min_) return 1.0 / x + std::log(x) / 3.0 + near_shift_;
+  if (!(x >= x_min_)) return 1.0 / x + std::log(x) / 3.0 + near_shift_;  // NaN stays NaN
   if (x > x_max_) return far_expansion(1.0 / (1.0 + x));
   const double t = (std::log(x) - ln_x_min_) * inv_step_;
   const std::size_t last = ln_f_.size() - 2;

@@ -125,3 +125,24 @@ TEST_CASE("tonerdem bench hex2d prints the one-line contract", "[cli]") {
   REQUIRE(std::regex_search(r.output, m, line));
   CHECK(std::stod(m[1]) == Approx(6.0).margin(0.5));  // dense: every lattice neighbour overlaps
 }
+
+TEST_CASE("tonerdem forces: sphere-plane and dipole-pair JSON contracts", "[cli]") {
+  const Result sp = cli("forces sphere-plane --radius 4e-6 --gap 4e-7 --voltage 40 --json");
+  REQUIRE(sp.status == 0);
+  const double f = json_number(sp.output, "force_N"), ft = json_number(sp.output, "force_table_N");
+  CHECK(ft == Approx(f).epsilon(1e-4));
+  // Between the near-contact limit pi eps0 V^2 R / d and the far limit (f is in between for d/R = 0.1).
+  const double eps0 = 8.8541878128e-12, near = M_PI * eps0 * 1600 * 4e-6 / 4e-7;
+  CHECK(f < near);
+  CHECK(f > M_PI * eps0 * 1600 * 16e-12 / (4.4e-6 * 4.4e-6));
+
+  // Head to tail along x, negative components: attraction 6 mu0 m^2 / (4 pi r^4) towards dipole 2.
+  const Result dp = cli("forces dipole-pair --m1=-1e-13,0 --m2=-1e-13,0 --r=-1e-5,0 --json");
+  REQUIRE(dp.status == 0);
+  const double expected = 6e-7 * 1e-26 / 1e-20;
+  CHECK(json_number(dp.output, "fx_N") == Approx(expected).epsilon(1e-12));  // dipole 1 at x<0 pulled to +x
+  CHECK(std::fabs(json_number(dp.output, "fy_N")) < 1e-12 * expected);
+
+  CHECK(cli("forces sphere-plane --radius -1 --gap 1e-7 --voltage 40 --json").status == 2);
+  CHECK(cli("forces dipole-pair --m1=1,2,3 --m2=0,1 --r=1,0 --json").status == 2);
+}
