@@ -10,7 +10,9 @@ namespace tonerdem {
 
 enum class IntegratorKind { velocity_verlet, newmark_explicit };
 
-/// Contact law parameters of one material pair (linear spring-dashpot + Cundall-Strack).
+enum class AdhesionKind { none, surface, centre_distance };
+
+/// Contact law parameters of one material pair (linear spring-dashpot + Cundall-Strack + Hamaker).
 struct ContactConfig {
   double restitution = 0.5;     ///< e_n, normal coefficient of restitution [-], in (0, 1]
   double contact_time = 1e-7;   ///< t_n, duration of a binary collision [s], > 0
@@ -18,6 +20,10 @@ struct ContactConfig {
   double mu_dynamic = 0.4;      ///< kinetic Coulomb coefficient [-], 0 <= mu_d <= mu_s
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_s / k [-], > 0
   double tangential_damping_ratio = 0.0;          ///< gamma_t / gamma_n [-], >= 0
+  AdhesionKind adhesion = AdhesionKind::none;     ///< Hamaker adhesion model (docs/PHYSICS.md §2.4)
+  double hamaker_constant = 1e-19;                ///< A [J], >= 0
+  double adhesion_z0 = 0.4e-9;                    ///< minimum surface separation [m], > 0
+  double pull_off_distance = 100e-9;              ///< gap at which an adhesive contact ends [m], > z0
 };
 
 enum class ClusterShape { single, dimer, trimer };

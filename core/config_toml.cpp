@@ -79,7 +79,12 @@ constexpr std::array<EnumName<IntegratorKind>, 2> integrator_names{
 constexpr std::array<EnumName<ClusterShape>, 3> cluster_names{{{"single", ClusterShape::single},
                                                                {"dimer", ClusterShape::dimer},
                                                                {"trimer", ClusterShape::trimer}}};
+constexpr std::array<EnumName<AdhesionKind>, 3> adhesion_names{
+    {{"none", AdhesionKind::none},
+     {"surface", AdhesionKind::surface},
+     {"centre_distance", AdhesionKind::centre_distance}}};
 std::span<const EnumName<IntegratorKind>> names_of(IntegratorKind) { return integrator_names; }
+std::span<const EnumName<AdhesionKind>> names_of(AdhesionKind) { return adhesion_names; }
 std::span<const EnumName<ClusterShape>> names_of(ClusterShape) { return cluster_names; }
 
 template <class Range, class Fn>
@@ -95,7 +100,8 @@ std::string choices() {
 
 template <class S>
 using Member = std::variant<double S::*, std::int64_t S::*, std::uint64_t S::*,
-                            std::array<double, 2> S::*, IntegratorKind S::*, ClusterShape S::*>;
+                            std::array<double, 2> S::*, IntegratorKind S::*, ClusterShape S::*,
+                            AdhesionKind S::*>;
 
 template <class S>
 struct Field {
@@ -161,6 +167,13 @@ constexpr auto contact_fields = std::to_array<Field<Con>>({
      "k_t / k_n, Cundall-Strack over normal spring (2/7: equal periods)"},
     {"tangential_damping_ratio", &Con::tangential_damping_ratio, non_negative, "",
      "gamma_t / gamma_n, tangential over normal dashpot"},
+    {"adhesion", &Con::adhesion, finite, "",
+     "Hamaker adhesion: none, surface (d = max(gap, z0)) or centre_distance (the paper's eq. 4.1)"},
+    {"hamaker_constant", &Con::hamaker_constant, non_negative, "J", "Hamaker constant A"},
+    {"adhesion_z0", &Con::adhesion_z0, positive, "m", "minimum surface separation of the surface model"},
+    {"pull_off_distance", &Con::pull_off_distance, positive, "m",
+     "gap at which an adhesive contact ends (its history is kept up to it)",
+     "> adhesion_z0 and < simulation.skin"},
 });
 constexpr auto output_fields = std::to_array<Field<Out>>({
     {"timeseries_interval", &Out::timeseries_interval, positive, "s",
@@ -376,6 +389,14 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
     const ContactConfig& law = cfg.*(c.member);
     require(law.mu_dynamic <= law.mu_static, cat(c.path, ".mu_dynamic"),
             cat("must be <= mu_static = ", num(law.mu_static), ", got ", num(law.mu_dynamic)));
+    if (law.adhesion == AdhesionKind::none) continue;
+    require(law.pull_off_distance > law.adhesion_z0, cat(c.path, ".pull_off_distance"),
+            cat("must be > adhesion_z0 = ", num(law.adhesion_z0), " m, got ",
+                num(law.pull_off_distance), " m"));
+    require(law.pull_off_distance < cfg.simulation.skin, cat(c.path, ".pull_off_distance"),
+            cat("must be < simulation.skin = ", num(cfg.simulation.skin),
+                " m (adhesive pairs must be in the neighbour list), got ",
+                num(law.pull_off_distance), " m"));
   }
   const TonerConfig& toner = cfg.toner;
   require(toner.cluster == ClusterShape::single || open_unit.contains(toner.centre_distance_ratio),

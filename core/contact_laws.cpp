@@ -13,12 +13,19 @@ void ContactLaws::set(std::uint8_t a, std::uint8_t b, const ContactConfig& c, do
                       double m_min, std::string name) {
   const kernels::NormalConstants nc =
       kernels::calibrate_normal(c.restitution, c.contact_time, m_reference);
-  const kernels::ContactLaw law{nc.k,
-                                nc.gamma,
-                                c.tangential_stiffness_ratio * nc.k,
-                                c.tangential_damping_ratio * nc.gamma,
-                                c.mu_static,
-                                c.mu_dynamic};
+  kernels::ContactLaw law;
+  law.k = nc.k;
+  law.gamma = nc.gamma;
+  law.k_s = c.tangential_stiffness_ratio * nc.k;
+  law.gamma_s = c.tangential_damping_ratio * nc.gamma;
+  law.mu_s = c.mu_static;
+  law.mu_d = c.mu_dynamic;
+  law.adhesion = c.adhesion == AdhesionKind::surface           ? kernels::AdhesionModel::surface
+                 : c.adhesion == AdhesionKind::centre_distance ? kernels::AdhesionModel::centre_distance
+                                                               : kernels::AdhesionModel::none;
+  law.hamaker = c.hamaker_constant;
+  law.z0 = c.adhesion_z0;
+  law.pull_off = c.pull_off_distance;
   set_law(a, b, law, m_min, std::move(name));
 }
 
@@ -37,6 +44,12 @@ double ContactLaws::pair_limit(const PairInfo& p, kernels::Integrator integrator
   if (integrator == kernels::Integrator::velocity_verlet || l.gamma_s > 0.0)
     limit = std::min(limit, kernels::stability_limit(integrator, l.k_s, l.gamma_s, 2.0 / 7.0 * p.m_min));
   return limit;
+}
+
+double ContactLaws::max_reach() const {
+  double reach = 0.0;
+  for (const PairInfo& p : pairs_) reach = std::max(reach, law(p.a, p.b).reach());
+  return reach;
 }
 
 double ContactLaws::stability_limit(kernels::Integrator integrator) const {

@@ -32,6 +32,9 @@ class ContactLaws {
     return table_[a * material_count + b];
   }
 
+  /// Largest gap at which any pair still interacts (adhesion pull-off distance; 0 without).
+  double max_reach() const;
+
   /// Largest stable dt over the pairs set, for normal and tangential (sphere: m_t = 2/7 m) modes.
   double stability_limit(kernels::Integrator integrator) const;
   /// Throws InputError naming the limit and the limiting pair when dt is not below it.

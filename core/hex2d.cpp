@@ -42,7 +42,9 @@ Hex2dProblem build_hex2d(Hex2dVariant variant, long n_target, std::uint64_t seed
   const double k = m_star * (std::numbers::pi * std::numbers::pi / (t_n * t_n) + beta * beta);
   const double gamma = 2.0 * m_star * beta;
   const double m_min = 0.5 * 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * rho;
-  s.laws.set_law(toner, toner, {k, gamma, 2.0 / 7.0 * k, 0.5 * gamma, 0.3, 0.3}, m_min, "hex2d disc-disc");
+  s.laws.set_law(toner, toner,
+                 {.k = k, .gamma = gamma, .k_s = 2.0 / 7.0 * k, .gamma_s = 0.5 * gamma, .mu_s = 0.3, .mu_d = 0.3},
+                 m_min, "hex2d disc-disc");
 
   const ClusterTemplate disc = ClusterTemplate::single();
   ParticleStore& p = h.particles;

@@ -15,7 +15,8 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
       setup_(std::move(setup)),
       contacts_(static_cast<int>(setup_.walls.size() + setup_.rollers.size())) {
   if (!(setup_.dt > 0.0)) throw InputError("time step must be positive");
-  if (!(setup_.skin > 0.0)) throw InputError("neighbour skin must be positive");
+  if (!(setup_.skin > setup_.laws.max_reach()))
+    throw InputError("neighbour skin must be larger than the adhesion pull-off distance");
   setup_.laws.check_time_step(setup_.dt, setup_.integrator);
   for (const RollerSpec& r : setup_.rollers)
     rollers_.push_back({r.cx, r.cy, r.radius, r.omega, 0.0, r.profile.data(),
@@ -54,7 +55,10 @@ bool Simulation::needs_rebuild() const {
     for (double xb : p_.x)
       if (xb < lo || xb > hi) return true;
   }
-  const double limit = 0.25 * setup_.skin * setup_.skin;  // (skin/2)^2
+  // A pair within reach now was within skin at the last build if neither sphere moved more than
+  // (skin - reach)/2 since.
+  const double half = 0.5 * (setup_.skin - setup_.laws.max_reach());
+  const double limit = half * half;
   const std::size_t n = p_.sphere_total();
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)

@@ -14,9 +14,11 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
+    const ContactLaw& law = law_of(a, b);
     const double dx = box.dx(s.x[b] - s.x[a]), dy = box.dy(s.y[b] - s.y[a]);
     const double r2 = dx * dx + dy * dy, sum_r = s.radius[a] + s.radius[b];
-    if (r2 >= sum_r * sum_r) {
+    const double reach = sum_r + law.reach();
+    if (r2 >= reach * reach) {
       st.eta[k] = 0.0;
       st.touching[k] = 0;
       st.fx[k] = st.fy[k] = st.torque_a[k] = st.torque_b[k] = st.overlap[k] = 0.0;
@@ -30,14 +32,15 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
     // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
     const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
     const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
-    const ContactForce f = contact_force(law_of(a, b), xi, v_n, v_s, dt, st.eta[k]);
+    const double r_star = s.radius[a] * s.radius[b] / sum_r;
+    const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
     // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
     st.fx[k] = -(f.f_n * nx - f.f_s * ny);
     st.fy[k] = -(f.f_n * ny + f.f_s * nx);
     st.torque_a[k] = -l_a * f.f_s;
     st.torque_b[k] = -l_b * f.f_s;
     st.touching[k] = 1;
-    st.overlap[k] = xi;
+    st.overlap[k] = xi > 0.0 ? xi : 0.0;
   }
 }
 
@@ -97,13 +100,13 @@ double profile_offset(const Roller& r, double phi) {
 /// Contact of sphere i with a boundary point: n from the sphere centre towards the boundary,
 /// (ux, uy) the boundary's surface velocity at the contact. Adds to the sphere's loads.
 void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law, double xi,
-                      double nx, double ny, double ux, double uy, double dt, double& eta,
-                      double& fx, double& fy, double& tq) {
+                      double r, double r_star, double nx, double ny, double ux, double uy,
+                      double dt, double& eta, double& fx, double& fy, double& tq) {
   const double dvx = ux - s.vx[i], dvy = uy - s.vy[i];
   const double v_n = dvx * nx + dvy * ny;
   const double lever = s.radius[i] - 0.5 * xi;  // to the middle of the overlap, as for pairs
   const double v_s = -dvx * ny + dvy * nx - s.omega[i] * lever;
-  const ContactForce f = contact_force(law, xi, v_n, v_s, dt, eta);
+  const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, eta);
   fx -= f.f_n * nx - f.f_s * ny;
   fy -= f.f_n * ny + f.f_s * nx;
   tq -= lever * f.f_s;
@@ -120,11 +123,13 @@ void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_wall
     double fx = 0.0, fy = 0.0, tq = 0.0, max_xi = 0.0;
     for (int w = 0; w < n_walls + n_rollers; ++w) {
       const std::size_t h = static_cast<std::size_t>(w) * n + i;
-      double xi, nx, ny, ux, uy;
+      double xi, nx, ny, ux, uy, r, r_star;
       std::uint8_t material;
       if (w < n_walls) {
         const PlaneWall& pw = walls[w];
-        xi = s.radius[i] - ((s.x[i] - pw.px) * pw.nx + (s.y[i] - pw.py) * pw.ny);
+        r = (s.x[i] - pw.px) * pw.nx + (s.y[i] - pw.py) * pw.ny;  // centre to plane
+        xi = s.radius[i] - r;
+        r_star = s.radius[i];  // R_b -> infinity
         nx = -pw.nx;
         ny = -pw.ny;
         ux = pw.ux;
@@ -136,21 +141,23 @@ void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_wall
         const double d = std::sqrt(dx * dx + dy * dy);
         const double surface = rl.radius + profile_offset(rl, std::atan2(dy, dx));
         xi = s.radius[i] + surface - d;
+        r = d;
+        r_star = s.radius[i] * surface / (s.radius[i] + surface);
         nx = -dx / d;
         ny = -dy / d;
         ux = rl.omega * surface * ny;  // omega z x (surface * (-n))
         uy = -rl.omega * surface * nx;
         material = rl.material;
       }
-      if (xi <= 0.0) {
+      const ContactLaw& law = laws(s.material[i], material);
+      if (xi <= -law.reach() || (xi <= 0.0 && law.adhesion == AdhesionModel::none)) {
         st.eta[h] = 0.0;
         st.touching[h] = 0;
         continue;
       }
       st.touching[h] = 1;
-      max_xi = std::fmax(max_xi, xi);
-      boundary_contact(s, i, laws(s.material[i], material), xi, nx, ny, ux, uy, dt, st.eta[h], fx,
-                       fy, tq);
+      max_xi = xi > max_xi ? xi : max_xi;
+      boundary_contact(s, i, law, xi, r, r_star, nx, ny, ux, uy, dt, st.eta[h], fx, fy, tq);
     }
     f.fx[i] += fx;
     f.fy[i] += fy;

@@ -30,6 +30,10 @@ void require_same_contact(const ContactConfig& a, const ContactConfig& b) {
   REQUIRE(a.mu_dynamic == b.mu_dynamic);
   REQUIRE(a.tangential_stiffness_ratio == b.tangential_stiffness_ratio);
   REQUIRE(a.tangential_damping_ratio == b.tangential_damping_ratio);
+  REQUIRE(a.adhesion == b.adhesion);
+  REQUIRE(a.hamaker_constant == b.hamaker_constant);
+  REQUIRE(a.adhesion_z0 == b.adhesion_z0);
+  REQUIRE(a.pull_off_distance == b.pull_off_distance);
 }
 
 void require_same(const Config& a, const Config& b) {
@@ -69,7 +73,7 @@ TEST_CASE("the default config text loads to Config{} exactly", "[config]") {
   require_same(load(""), Config{});
 }
 
-TEST_CASE("the default config text comments every one of the 39 keys", "[config]") {
+TEST_CASE("the default config text comments every one of the 51 keys", "[config]") {
   std::istringstream text(tonerdem::default_config_toml());
   std::string line;
   std::string previous;
@@ -83,7 +87,7 @@ TEST_CASE("the default config text comments every one of the 39 keys", "[config]
     }
     previous = line;
   }
-  REQUIRE(keys == 39);
+  REQUIRE(keys == 51);
 }
 
 TEST_CASE("a file overrides only the keys it gives; integers are accepted for floats", "[config]") {

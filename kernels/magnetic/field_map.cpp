@@ -1,0 +1,129 @@
+#include "kernels/magnetic/field_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace tonerdem::kernels::magnetic {
+namespace {
+
+/// Derivative in index units at node k of the n samples f(0) ... f(n - 1), n >= 4: the 5-point
+/// central stencil two nodes or more from an edge, the 4-point cubic stencils at the edges.
+template <class Sample>
+double node_derivative(const Sample& f, std::size_t k, std::size_t n) {
+  if (k >= 2 && k + 2 < n) return (f(k - 2) - 8.0 * f(k - 1) + 8.0 * f(k + 1) - f(k + 2)) / 12.0;
+  if (k == 0) return (-11.0 * f(0) + 18.0 * f(1) - 9.0 * f(2) + 2.0 * f(3)) / 6.0;
+  if (k == 1) return (-2.0 * f(0) - 3.0 * f(1) + 6.0 * f(2) - f(3)) / 6.0;
+  const std::size_t e = n - 1;  // the far edge: the same stencils mirrored
+  if (k == e) return (11.0 * f(e) - 18.0 * f(e - 1) + 9.0 * f(e - 2) - 2.0 * f(e - 3)) / 6.0;
+  return (2.0 * f(e) + 3.0 * f(e - 1) - 6.0 * f(e - 2) + f(e - 3)) / 6.0;  // k == n - 2
+}
+
+/// The cubic Hermite basis at s in [0, 1] and its derivative: value weights v0 (node values of
+/// the cell's left and right node), v1 (node slopes), and d0, d1 their s-derivatives.
+struct Hermite {
+  double v0[2], v1[2], d0[2], d1[2];
+  explicit Hermite(double s) {
+    const double s2 = s * s, s3 = s2 * s;
+    v0[0] = 2.0 * s3 - 3.0 * s2 + 1.0;
+    v0[1] = 3.0 * s2 - 2.0 * s3;
+    v1[0] = s3 - 2.0 * s2 + s;
+    v1[1] = s3 - s2;
+    d0[0] = 6.0 * (s2 - s);
+    d0[1] = -d0[0];
+    d1[0] = 3.0 * s2 - 4.0 * s + 1.0;
+    d1[1] = 3.0 * s2 - 2.0 * s;
+  }
+};
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("FieldMap: " + what);
+}
+
+}  // namespace
+
+FieldMap::FieldMap(const FieldMapGrid& grid, std::span<const double> bx,
+                   std::span<const double> by)
+    : grid_(grid) {
+  const std::size_t nx = grid.nx, ny = grid.ny;
+  require(nx >= kMinNodes && ny >= kMinNodes, "need at least 4 x 4 nodes, got " +
+                                                  std::to_string(nx) + " x " + std::to_string(ny));
+  require(std::isfinite(grid.hx) && std::isfinite(grid.hy) && grid.hx > 0.0 && grid.hy > 0.0,
+          "spacings hx, hy must be positive and finite");
+  require(std::isfinite(grid.x0 + static_cast<double>(nx - 1) * grid.hx) &&
+              std::isfinite(grid.y0 + static_cast<double>(ny - 1) * grid.hy),
+          "origin and far corner must be finite");
+  require(nx <= std::numeric_limits<std::size_t>::max() / ny && bx.size() == nx * ny &&
+              by.size() == nx * ny,
+          "Bx and By must hold nx * ny values each");
+  inv_hx_ = 1.0 / grid.hx;
+  inv_hy_ = 1.0 / grid.hy;
+  nodes_.resize(nx * ny);
+  for (std::size_t k = 0; k < nx * ny; ++k) {
+    if (!std::isfinite(bx[k]) || !std::isfinite(by[k])) {
+      require(false, std::string(std::isfinite(bx[k]) ? "By" : "Bx") + " at node (i, j) = (" +
+                         std::to_string(k % nx) + ", " + std::to_string(k / nx) +
+                         ") is not finite");
+    }
+    nodes_[k].f[0] = bx[k];
+    nodes_[k].f[1] = by[k];
+  }
+  for (int c = 0; c < 2; ++c) {
+    for (std::size_t j = 0; j < ny; ++j) {
+      const auto row = [&](std::size_t i) { return nodes_[j * nx + i].f[c]; };
+      for (std::size_t i = 0; i < nx; ++i) nodes_[j * nx + i].fs[c] = node_derivative(row, i, nx);
+    }
+    for (std::size_t i = 0; i < nx; ++i) {
+      const auto col = [&](std::size_t j) { return nodes_[j * nx + i].f[c]; };
+      const auto col_s = [&](std::size_t j) { return nodes_[j * nx + i].fs[c]; };
+      for (std::size_t j = 0; j < ny; ++j) {
+        nodes_[j * nx + i].ft[c] = node_derivative(col, j, ny);
+        nodes_[j * nx + i].fst[c] = node_derivative(col_s, j, ny);
+      }
+    }
+  }
+}
+
+FieldSample FieldMap::sample(double x, double y) const {
+  constexpr double kSlack = 1e-9;  // [spacings]
+  const double u_max = static_cast<double>(grid_.nx - 1), v_max = static_cast<double>(grid_.ny - 1);
+  const double u = (x - grid_.x0) * inv_hx_, v = (y - grid_.y0) * inv_hy_;
+  if (!(u >= -kSlack && u <= u_max + kSlack && v >= -kSlack && v <= v_max + kSlack)) return {};
+  const double uc = std::clamp(u, 0.0, u_max), vc = std::clamp(v, 0.0, v_max);
+  const std::size_t i = std::min(static_cast<std::size_t>(uc), grid_.nx - 2);
+  const std::size_t j = std::min(static_cast<std::size_t>(vc), grid_.ny - 2);
+  const Hermite hs(uc - static_cast<double>(i)), ht(vc - static_cast<double>(j));
+  double f[2] = {0.0, 0.0}, fs[2] = {0.0, 0.0}, ft[2] = {0.0, 0.0};
+  for (int b = 0; b < 2; ++b) {
+    for (int a = 0; a < 2; ++a) {
+      const Node& n = nodes_[(j + static_cast<std::size_t>(b)) * grid_.nx + i +
+                             static_cast<std::size_t>(a)];
+      // Weights of the node's f, fs, ft, fst in the value, its s- and its t-derivative.
+      const double w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
+                           hs.v1[a] * ht.v1[b]};
+      const double ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
+                            hs.d1[a] * ht.v1[b]};
+      const double wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
+                            hs.v1[a] * ht.d1[b]};
+      for (int c = 0; c < 2; ++c) {
+        f[c] += w[0] * n.f[c] + w[1] * n.fs[c] + w[2] * n.ft[c] + w[3] * n.fst[c];
+        fs[c] += ws[0] * n.f[c] + ws[1] * n.fs[c] + ws[2] * n.ft[c] + ws[3] * n.fst[c];
+        ft[c] += wt[0] * n.f[c] + wt[1] * n.fs[c] + wt[2] * n.ft[c] + wt[3] * n.fst[c];
+      }
+    }
+  }
+  FieldSample out;
+  out.b = {f[0], f[1]};
+  out.grad = {fs[0] * inv_hx_, ft[0] * inv_hy_, fs[1] * inv_hx_, ft[1] * inv_hy_, 0.0};
+  out.inside = true;
+  return out;
+}
+
+Vec2 FieldMap::node_b(std::size_t i, std::size_t j) const {
+  const Node& n = nodes_[j * grid_.nx + i];
+  return {n.f[0], n.f[1]};
+}
+
+}  // namespace tonerdem::kernels::magnetic
