@@ -141,7 +141,7 @@ void BM_compute_pair_forces(benchmark::State& state) {
   kernels::PairState ps = f.contacts.pair_state();
   for (auto _ : state) {
     kernels::compute_pair_forces(sv, f.s.setup.box, laws, f.s.setup.dt, ps);
-    benchmark::DoNotOptimize(ps.fx);
+    benchmark::DoNotOptimize(ps.result);
     benchmark::ClobberMemory();
   }
   report(state, f.p.body_count(), ps.n, f.s.contacts_per_particle);

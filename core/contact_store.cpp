@@ -15,7 +15,7 @@ void ContactStore::adopt_pairs(std::vector<kernels::SpherePair>&& fresh, std::si
   pairs_ = std::move(fresh);
   eta_ = std::move(eta);
   const std::size_t n = pairs_.size();
-  for (auto* c : {&fx_, &fy_, &torque_a_, &torque_b_, &overlap_}) c->assign(n, 0.0);
+  result_.assign(n, {});
   touching_.assign(n, 0);
   kernels::build_incidence(pairs_, n_spheres, offsets_, entries_);
 }
@@ -42,8 +42,7 @@ void ContactStore::remap_spheres(const std::vector<std::uint32_t>& old_of_new) {
 }
 
 kernels::PairState ContactStore::pair_state() {
-  return {pairs_.size(), pairs_.data(), eta_.data(), touching_.data(), fx_.data(), fy_.data(),
-          torque_a_.data(), torque_b_.data(), overlap_.data()};
+  return {pairs_.size(), pairs_.data(), eta_.data(), touching_.data(), result_.data()};
 }
 
 kernels::BoundaryState ContactStore::boundary_state() {
@@ -58,32 +57,26 @@ std::size_t ContactStore::touching_boundaries() const {
   return static_cast<std::size_t>(std::count(boundary_touching_.begin(), boundary_touching_.end(), 1));
 }
 
-double ContactStore::elastic_energy(const std::vector<std::uint8_t>& material,
-                                    const kernels::ContactLawTable& laws,
-                                    const std::vector<kernels::PlaneWall>& walls,
-                                    const std::vector<kernels::Roller>& rollers) const {
-  const auto spring = [](const kernels::ContactLaw& l, double xi, double eta) {
-    return 0.5 * l.k * xi * xi + 0.5 * l.k_s * eta * eta;
-  };
-  double e = 0.0;
-  for (std::size_t k = 0; k < pairs_.size(); ++k)
-    if (touching_[k]) e += spring(laws(material[pairs_[k].a], material[pairs_[k].b]), overlap_[k], eta_[k]);
-  // Boundary overlaps are not kept per boundary; the largest one stands for each touching sphere.
+kernels::ContactEnergy ContactStore::contact_energy(const kernels::SphereView& s,
+                                                    const kernels::PeriodicBox& box,
+                                                    const kernels::ContactLawTable& laws,
+                                                    const std::vector<kernels::PlaneWall>& walls,
+                                                    const std::vector<kernels::Roller>& rollers) const {
+  kernels::ContactEnergy e = kernels::pair_contact_energy(s, box, laws, pairs_.size(), pairs_.data(),
+                                                         eta_.data(), touching_.data());
+  // Boundary overlaps are kept per sphere (the largest); it stands for each touching boundary.
   const std::size_t n = boundary_overlap_.size();
   for (std::size_t w = 0; w < static_cast<std::size_t>(n_boundaries_); ++w) {
     const std::uint8_t mw = w < walls.size() ? walls[w].material : rollers[w - walls.size()].material;
-    for (std::size_t i = 0; i < n; ++i)
-      if (boundary_touching_[w * n + i])
-        e += spring(laws(material[i], mw), boundary_overlap_[i], boundary_eta_[w * n + i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!boundary_touching_[w * n + i]) continue;
+      const kernels::ContactLaw& law = laws(s.material[i], mw);
+      const double xi = boundary_overlap_[i], eta = boundary_eta_[w * n + i];
+      e.elastic += 0.5 * law.k * xi * xi + 0.5 * law.k_s * eta * eta;
+      e.max_overlap = std::max(e.max_overlap, xi);
+    }
   }
   return e;
-}
-
-double ContactStore::max_overlap() const {
-  const auto m = [](const std::vector<double>& v) {
-    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-  };
-  return std::max(m(overlap_), m(boundary_overlap_));
 }
 
 }  // namespace tonerdem

@@ -27,19 +27,19 @@ class ContactStore {
   std::size_t pair_count() const { return pairs_.size(); }
   std::size_t touching_pairs() const;
   std::size_t touching_boundaries() const;
-  double max_overlap() const;
-  /// Energy in the springs of touching contacts: sum 1/2 k xi^2 + 1/2 k_s eta^2 [J].
-  double elastic_energy(const std::vector<std::uint8_t>& sphere_material,
-                        const kernels::ContactLawTable& laws,
-                        const std::vector<kernels::PlaneWall>& walls,
-                        const std::vector<kernels::Roller>& rollers) const;
+  /// Spring energy and largest overlap of all touching contacts (pairs and boundaries).
+  kernels::ContactEnergy contact_energy(const kernels::SphereView& s, const kernels::PeriodicBox& box,
+                                        const kernels::ContactLawTable& laws,
+                                        const std::vector<kernels::PlaneWall>& walls,
+                                        const std::vector<kernels::Roller>& rollers) const;
   const std::vector<kernels::SpherePair>& pairs() const { return pairs_; }
   const std::vector<double>& pair_eta() const { return eta_; }
 
  private:
   int n_boundaries_;
   std::vector<kernels::SpherePair> pairs_;
-  std::vector<double> eta_, fx_, fy_, torque_a_, torque_b_, overlap_;
+  std::vector<double> eta_;
+  std::vector<kernels::PairResult> result_;
   std::vector<std::uint8_t> touching_;
   std::vector<std::uint32_t> offsets_, entries_;
   std::vector<double> boundary_eta_, boundary_overlap_;

@@ -113,10 +113,12 @@ Diagnostics Simulation::diagnostics() const {
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
     return 0.5 * p_.mass[i] * v2 + 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
   });
-  d.elastic_energy = contacts_.elastic_energy(p_.material, setup_.laws.view(), setup_.walls, rollers_);
+  const kernels::ContactEnergy ce =
+      contacts_.contact_energy(p_.spheres(), setup_.box, setup_.laws.view(), setup_.walls, rollers_);
+  d.elastic_energy = ce.elastic;
+  d.max_overlap = ce.max_overlap;
   d.pair_contacts = contacts_.touching_pairs();
   d.boundary_contacts = contacts_.touching_boundaries();
-  d.max_overlap = contacts_.max_overlap();
   return d;
 }
 

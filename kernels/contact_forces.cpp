@@ -21,7 +21,6 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
     if (r2 >= reach * reach) {
       st.eta[k] = 0.0;
       st.touching[k] = 0;
-      st.fx[k] = st.fy[k] = st.torque_a[k] = st.torque_b[k] = st.overlap[k] = 0.0;
       continue;
     }
     const double r = std::sqrt(r2), inv_r = 1.0 / r;
@@ -35,12 +34,8 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
     const double r_star = s.radius[a] * s.radius[b] / sum_r;
     const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
     // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
-    st.fx[k] = -(f.f_n * nx - f.f_s * ny);
-    st.fy[k] = -(f.f_n * ny + f.f_s * nx);
-    st.torque_a[k] = -l_a * f.f_s;
-    st.torque_b[k] = -l_b * f.f_s;
+    st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s, -l_b * f.f_s};
     st.touching[k] = 1;
-    st.overlap[k] = xi > 0.0 ? xi : 0.0;
   }
 }
 
@@ -60,6 +55,23 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
   }
 }
 
+ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
+                                  const ContactLawTable& laws, std::size_t n_pairs,
+                                  const SpherePair* pairs, const double* eta,
+                                  const std::uint8_t* touching) {
+  ContactEnergy e;
+  for (std::size_t k = 0; k < n_pairs; ++k) {
+    if (!touching[k]) continue;
+    const std::uint32_t a = pairs[k].a, b = pairs[k].b;
+    const double r = std::hypot(box.dx(s.x[b] - s.x[a]), box.dy(s.y[b] - s.y[a]));
+    const double xi = std::fmax(0.0, s.radius[a] + s.radius[b] - r);
+    const ContactLaw& law = laws(s.material[a], s.material[b]);
+    e.elastic += 0.5 * law.k * xi * xi + 0.5 * law.k_s * eta[k] * eta[k];
+    e.max_overlap = std::fmax(e.max_overlap, xi);
+  }
+  return e;
+}
+
 void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
                         const std::uint32_t* entries, const PairState& st, SphereForces f) {
 #pragma omp parallel for schedule(static)
@@ -68,14 +80,15 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
     for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
       const std::uint32_t k = entries[e] >> 1;
       if (!st.touching[k]) continue;
+      const PairResult& r = st.result[k];
       if (entries[e] & 1u) {
-        fx -= st.fx[k];
-        fy -= st.fy[k];
-        tq += st.torque_b[k];
+        fx -= r.fx;
+        fy -= r.fy;
+        tq += r.torque_b;
       } else {
-        fx += st.fx[k];
-        fy += st.fy[k];
-        tq += st.torque_a[k];
+        fx += r.fx;
+        fy += r.fy;
+        tq += r.torque_a;
       }
     }
     f.fx[i] = fx;

@@ -21,22 +21,34 @@ struct ContactLawTable {
   }
 };
 
+/// Loads of one pair on side a (side b gets -f); one record so the gather reads one cache line.
+struct PairResult {
+  double fx = 0.0, fy = 0.0;              ///< force on a [N]
+  double torque_a = 0.0, torque_b = 0.0;  ///< [N m]
+};
+
 /// Per-pair state and results, parallel to the pair list.
 struct PairState {
   std::size_t n = 0;
   const SpherePair* pairs = nullptr;
   double* __restrict eta = nullptr;        ///< tangential spring (history) [m]
   std::uint8_t* __restrict touching = nullptr;
-  double* __restrict fx = nullptr;         ///< force on side a [N] (side b gets -f)
-  double* __restrict fy = nullptr;
-  double* __restrict torque_a = nullptr;   ///< [N m]
-  double* __restrict torque_b = nullptr;
-  double* __restrict overlap = nullptr;    ///< xi, 0 when apart [m]
+  PairResult* __restrict result = nullptr;
 };
 
 /// Evaluates every listed pair; contacts that ended have their history reset to 0.
 void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
                          double dt, PairState& state);
+
+/// Spring energy sum 1/2 k xi^2 + 1/2 k_s eta^2 and the largest overlap of the touching pairs
+/// (diagnostics; serial, deterministic).
+struct ContactEnergy {
+  double elastic = 0.0, max_overlap = 0.0;
+};
+ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
+                                  const ContactLawTable& laws, std::size_t n_pairs,
+                                  const SpherePair* pairs, const double* eta,
+                                  const std::uint8_t* touching);
 
 /// f[i] = sum over the pairs of sphere i, in increasing partner ID (overwrites f).
 void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,

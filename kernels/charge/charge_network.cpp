@@ -91,7 +91,8 @@ void least_resistance_to_ground(std::size_t n, const std::uint32_t* stable_id,
 void update_charges(std::size_t n, const double* r_path, const double* capacitance,
                     const double* r_leak, double v_drum, double dt, double* charge,
                     double* delta_v) {
-#pragma omp parallel for schedule(static)
+  // ~10 ns per node: below a few thousand nodes a fork/join costs more than it saves.
+#pragma omp parallel for schedule(static) if (n >= 4096)
   for (std::size_t i = 0; i < n; ++i) {
     const double c = capacitance[i];
     if (!(c > 0.0)) {  // not coupled to the drum: the charge is kept, no voltage to the drum
@@ -102,8 +103,8 @@ void update_charges(std::size_t n, const double* r_path, const double* capacitan
     const double g = g_path + g_leak;  // 1/tau = g/C
     double q = charge[i];
     if (g > 0.0) {  // otherwise isolated: the charge is frozen
-      const double q_inf = -c * v_drum * (g_path / g);
-      q += (q_inf - q) * -std::expm1(-dt * g / c);
+      const double q_inf = -c * v_drum * (g_path / g), x = dt * g / c;
+      q = q * std::exp(-x) + q_inf * -std::expm1(-x);  // both terms to full relative accuracy
       charge[i] = q;
     }
     delta_v[i] = -q / c;

@@ -70,7 +70,8 @@ void least_resistance_to_ground(std::size_t n, const std::uint32_t* stable_id,
 /// state q = C (u - V_d) (charge on the particle's plate). KCL at the particle:
 ///   dq/dt = -u/R_path - (u - V_d)/R_ul,  i.e.  dq/dt = -(q - q_inf)/tau,
 ///   1/tau = (1/R_path + 1/R_ul)/C,  q_inf = -C V_d R_ul/(R_ul + R_path),
-/// solved exactly: q <- q + (q_inf - q)(1 - exp(-dt/tau)) (expm1; stable and exact for any dt).
+/// solved exactly: q <- q exp(-dt/tau) + q_inf (1 - exp(-dt/tau)) (the second factor by expm1),
+/// stable for any dt, q = q_inf exactly once dt/tau > 745 (exp underflows).
 /// Limits: R_path = R_ul = inf, the charge is frozen; R_path = inf, pure leakage decay with
 /// tau = R_ul C; C = 0 (not coupled to the drum), the charge is kept unchanged. A change of C
 /// between steps conserves q (u follows from q/C). Output delta_v = V_d - u = -q/C, the

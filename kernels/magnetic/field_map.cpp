@@ -44,12 +44,11 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-FieldMap::FieldMap(const FieldMapGrid& grid, std::span<const double> bx,
-                   std::span<const double> by)
+FieldMap::FieldMap(const FieldMapGrid& grid, std::span<const double> bx, std::span<const double> by)
     : grid_(grid) {
   const std::size_t nx = grid.nx, ny = grid.ny;
-  require(nx >= kMinNodes && ny >= kMinNodes, "need at least 4 x 4 nodes, got " +
-                                                  std::to_string(nx) + " x " + std::to_string(ny));
+  require(nx >= kMinNodes && ny >= kMinNodes,
+          "need at least 4 x 4 nodes, got " + std::to_string(nx) + " x " + std::to_string(ny));
   require(std::isfinite(grid.hx) && std::isfinite(grid.hy) && grid.hx > 0.0 && grid.hy > 0.0,
           "spacings hx, hy must be positive and finite");
   require(std::isfinite(grid.x0 + static_cast<double>(nx - 1) * grid.hx) &&
@@ -98,8 +97,8 @@ FieldSample FieldMap::sample(double x, double y) const {
   double f[2] = {0.0, 0.0}, fs[2] = {0.0, 0.0}, ft[2] = {0.0, 0.0};
   for (int b = 0; b < 2; ++b) {
     for (int a = 0; a < 2; ++a) {
-      const Node& n = nodes_[(j + static_cast<std::size_t>(b)) * grid_.nx + i +
-                             static_cast<std::size_t>(a)];
+      const Node& n =
+          nodes_[(j + static_cast<std::size_t>(b)) * grid_.nx + i + static_cast<std::size_t>(a)];
       // Weights of the node's f, fs, ft, fst in the value, its s- and its t-derivative.
       const double w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
                            hs.v1[a] * ht.v1[b]};

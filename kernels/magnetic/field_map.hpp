@@ -9,7 +9,8 @@
 // node derivatives are finite differences of the node values along the grid lines:
 //   interior (2 nodes from the edge):  f'_k = (f_{k-2} - 8 f_{k-1} + 8 f_{k+1} - f_{k+2}) / (12 h),
 //   edge nodes k = 0, 1 (mirrored at the far edge): the 4-point cubic stencils
-//     f'_0 = (-11 f_0 + 18 f_1 - 9 f_2 + 2 f_3) / (6 h),  f'_1 = (-2 f_0 - 3 f_1 + 6 f_2 - f_3) / (6 h),
+//     f'_0 = (-11 f_0 + 18 f_1 - 9 f_2 + 2 f_3) / (6 h),  f'_1 = (-2 f_0 - 3 f_1 + 6 f_2 - f_3) /
+//     (6 h),
 //   and d2F/dxdy = the y stencil applied to dF/dx. Every stencil is exact for cubics, so any
 //   field that is a cubic polynomial in x times a cubic in y (bicubic) is reproduced exactly.
 // The interpolant is C1 across cell edges (shared node values and derivatives). Accuracy for a

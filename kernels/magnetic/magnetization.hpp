@@ -29,7 +29,7 @@ enum class MagnetizationLaw : std::uint8_t { linear_saturating, langevin, froehl
 /// phi = 0.40 * 1700 / 5200 = 0.131 of highly permeable grains, chi = 3 phi = 0.39 -> 0.4.
 struct MagnetizationParams {
   MagnetizationLaw law = MagnetizationLaw::langevin;
-  double chi = 0.4;          ///< initial susceptibility dM/dH at H = 0 [-], > 0
+  double chi = 0.4;            ///< initial susceptibility dM/dH at H = 0 [-], > 0
   double saturation = 6.12e4;  ///< saturation magnetization M_s [A/m], > 0
 };
 

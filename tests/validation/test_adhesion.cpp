@@ -51,14 +51,15 @@ TEST_CASE("adhesive contacts keep their tangential history up to the pull-off ga
     std::uint8_t mat[2] = {0, 0};
     const kernels::SphereView s{2, x, y, vx, vy, om, rad, id, body, mat};
     kernels::SpherePair pair{0, 1, 1};
-    double eta = 0, fx = 0, fy = 0, ta = 0, tb = 0, ov = 0;
+    double eta = 0;
     std::uint8_t touching = 0;
-    kernels::PairState st{1, &pair, &eta, &touching, &fx, &fy, &ta, &tb, &ov};
+    kernels::PairResult result;
+    kernels::PairState st{1, &pair, &eta, &touching, &result};
     kernels::compute_pair_forces(s, {}, table, 1e-9, st);
     INFO("gap " << gap);
     CHECK(static_cast<bool>(touching) == (gap < z_c));
     CHECK((eta != 0.0) == (gap < z_c));
-    if (gap < z_c) CHECK(fx == Approx(A * r / 2 / (12 * gap * gap)));  // a pulled towards b (+x)
+    if (gap < z_c) CHECK(result.fx == Approx(A * r / 2 / (12 * gap * gap)));  // a pulled towards b (+x)
   }
 }
 
