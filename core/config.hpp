@@ -24,6 +24,8 @@ struct ContactConfig {
   double hamaker_constant = 1e-19;                ///< A [J], >= 0
   double adhesion_z0 = 0.4e-9;                    ///< minimum surface separation [m], > 0
   double pull_off_distance = 100e-9;              ///< gap at which an adhesive contact ends [m], > z0
+
+  bool operator==(const ContactConfig&) const = default;
 };
 
 enum class ClusterShape { single, dimer, trimer };
@@ -36,6 +38,8 @@ struct TonerConfig {
   ClusterShape cluster = ClusterShape::dimer;
   double centre_distance_ratio = 0.8; ///< l / (2 r): centre distance of clustered spheres [-]
   double fill_height = 150e-6;        ///< initial layer is placed up to this height above the roller [m]
+
+  bool operator==(const TonerConfig&) const = default;
 };
 
 struct RollersConfig {
@@ -44,6 +48,8 @@ struct RollersConfig {
   double drum_radius = 15e-3;              ///< DI-drum (upper) radius [m]
   double drum_surface_speed = 0.2;         ///< DI-drum surface speed [m/s] (+: moves +x at the nip)
   double gap = 200e-6;                     ///< closest distance between the roller surfaces [m]
+
+  bool operator==(const RollersConfig&) const = default;
 };
 
 struct DomainConfig {
@@ -51,6 +57,8 @@ struct DomainConfig {
   /// body acceleration [m/s^2]; the demo default (500 g) stands in for the magnet's pull on toner,
   /// which is 100-1000 times its weight; Earth's -9.81 alone barely moves toner in 1 ms
   std::array<double, 2> gravity = {0.0, -5000.0};
+
+  bool operator==(const DomainConfig&) const = default;
 };
 
 struct SimulationConfig {
@@ -59,11 +67,60 @@ struct SimulationConfig {
   IntegratorKind integrator = IntegratorKind::velocity_verlet;
   std::uint64_t seed = 1;          ///< master seed of the counter-based RNG
   double skin = 1.0e-6;            ///< Verlet-list skin [m]
+
+  bool operator==(const SimulationConfig&) const = default;
+};
+
+/// The magnet inside the imaging roller (docs/PHYSICS.md §6).
+enum class MagnetModel { none, knife, map };
+struct MagnetConfig {
+  MagnetModel model = MagnetModel::knife;
+  std::string map_file;          ///< field map for model = map (.h5 or .csv), Bx, By on a grid [T]
+  double remanence = 0.4;        ///< knife: B_r = mu0 M of the block [T] (bonded ferrite ~0.3-0.45 T)
+  double block_width = 3e-3;     ///< knife: tangential width of the block [m]
+  double block_height = 4e-3;    ///< knife: radial height of the block [m]
+  double depth = 0.5e-3;         ///< knife: from the roller surface to the block's outer face [m]
+  double edge_x = 0.0;           ///< knife: tangential position of its cut-off edge [m]
+  double map_spacing = 5e-6;     ///< knife: grid spacing of the tabulated field [m]
+
+  bool operator==(const MagnetConfig&) const = default;
+};
+
+enum class MagnetizationCurve { linear_saturating, langevin, froehlich_kennelly };
+struct MagnetizationConfig {
+  MagnetizationCurve curve = MagnetizationCurve::langevin;
+  double susceptibility = 0.4;       ///< initial chi = dM/dH [-]
+  double saturation = 6.12e4;        ///< M_s [A/m]: 40 wt% magnetite in 1700 kg/m^3 toner
+  bool dipole_interactions = true;   ///< the particles' fields on each other (eq. 5.20, 5.23-5.24)
+  double dipole_cutoff = 40e-6;      ///< r_c of the truncated dipole sums [m]
+  std::int64_t dipole_interval = 10; ///< steps between dipole-sum updates (lagged in between)
+
+  bool operator==(const MagnetizationConfig&) const = default;
+};
+
+struct ElectricConfig {
+  bool enabled = true;
+  double drum_voltage = 40.0;          ///< DI-drum track voltage against the grounded roller [V]
+  double layer_thickness = 600e-9;     ///< SiOx dielectric on the drum, d_l [m]
+  double layer_permittivity = 5.0;     ///< eps_r of the layer [-]
+  double footprint = 3.4641016151377544;  ///< alpha = 2 sqrt(3): area per particle alpha R^2 [-]
+  double bulk_force_factor = 0.5;      ///< 0.5: pressure sigma E / 2 (physics); 1: eq. 6.10 as printed
+  double range = 4e-6;                 ///< gap to the drum within which a particle couples to it [m]
+  double c_id = 0.8e-15;               ///< capacitance to the drum within the range [F]
+  double c_ul = 1.2e-15;               ///< capacitance to the drum when touching it [F]
+  double r_tt = 1e8;                   ///< toner-toner contact resistance [ohm]
+  double r_ti = 5e7;                   ///< toner-imaging roller contact resistance [ohm]
+  double r_ul = 1e15;                  ///< leakage resistance through the SiOx when touching [ohm]
+  std::int64_t path_interval = 10;     ///< steps between conducting-path searches
+
+  bool operator==(const ElectricConfig&) const = default;
 };
 
 struct OutputConfig {
   double timeseries_interval = 1e-6;  ///< simulated time between time-series rows [s]
   double snapshot_interval = 1e-5;    ///< simulated time between particle snapshots [s]
+
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct Config {
@@ -74,7 +131,12 @@ struct Config {
   ContactConfig toner_toner;
   ContactConfig toner_imaging_roller{.restitution = 0.4, .mu_static = 0.6, .mu_dynamic = 0.5};
   ContactConfig toner_drum{.restitution = 0.4, .mu_static = 0.4, .mu_dynamic = 0.3};
+  MagnetConfig magnet;
+  MagnetizationConfig magnetization;
+  ElectricConfig electric;
   OutputConfig output;
+
+  bool operator==(const Config&) const = default;
 };
 
 }  // namespace tonerdem

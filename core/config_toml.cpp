@@ -83,6 +83,14 @@ constexpr std::array<EnumName<AdhesionKind>, 3> adhesion_names{
     {{"none", AdhesionKind::none},
      {"surface", AdhesionKind::surface},
      {"centre_distance", AdhesionKind::centre_distance}}};
+constexpr std::array<EnumName<MagnetModel>, 3> magnet_names{
+    {{"none", MagnetModel::none}, {"knife", MagnetModel::knife}, {"map", MagnetModel::map}}};
+constexpr std::array<EnumName<MagnetizationCurve>, 3> curve_names{
+    {{"linear", MagnetizationCurve::linear_saturating},
+     {"langevin", MagnetizationCurve::langevin},
+     {"froehlich_kennelly", MagnetizationCurve::froehlich_kennelly}}};
+std::span<const EnumName<MagnetModel>> names_of(MagnetModel) { return magnet_names; }
+std::span<const EnumName<MagnetizationCurve>> names_of(MagnetizationCurve) { return curve_names; }
 std::span<const EnumName<IntegratorKind>> names_of(IntegratorKind) { return integrator_names; }
 std::span<const EnumName<AdhesionKind>> names_of(AdhesionKind) { return adhesion_names; }
 std::span<const EnumName<ClusterShape>> names_of(ClusterShape) { return cluster_names; }
@@ -101,7 +109,8 @@ std::string choices() {
 template <class S>
 using Member = std::variant<double S::*, std::int64_t S::*, std::uint64_t S::*,
                             std::array<double, 2> S::*, IntegratorKind S::*, ClusterShape S::*,
-                            AdhesionKind S::*>;
+                            AdhesionKind S::*, MagnetModel S::*, MagnetizationCurve S::*,
+                            bool S::*, std::string S::*>;
 
 template <class S>
 struct Field {
@@ -119,6 +128,9 @@ using Rol = RollersConfig;
 using Ton = TonerConfig;
 using Con = ContactConfig;
 using Out = OutputConfig;
+using Mag = MagnetConfig;
+using Mz = MagnetizationConfig;
+using Ele = ElectricConfig;
 constexpr auto simulation_fields = std::to_array<Field<Sim>>({
     {"dt", &Sim::dt, positive, "s", "time step; refused above the integrator's stability limit"},
     {"duration", &Sim::duration, positive, "s", "simulated time", ">= simulation.dt"},
@@ -175,6 +187,43 @@ constexpr auto contact_fields = std::to_array<Field<Con>>({
      "gap at which an adhesive contact ends (its history is kept up to it)",
      "> adhesion_z0 and < simulation.skin"},
 });
+constexpr auto magnet_fields = std::to_array<Field<Mag>>({
+    {"model", &Mag::model, finite, "", "none, knife (an analytic magnet block) or map (a field file)"},
+    {"map_file", &Mag::map_file, finite, "", "field map for model = map: .h5 or .csv (x, y, Bx, By)"},
+    {"remanence", &Mag::remanence, non_negative, "T", "knife: remanence B_r of the block"},
+    {"block_width", &Mag::block_width, positive, "m", "knife: tangential width of the block"},
+    {"block_height", &Mag::block_height, positive, "m", "knife: radial height of the block"},
+    {"depth", &Mag::depth, positive, "m", "knife: roller surface to the block's outer face",
+     "< rollers.imaging_radius"},
+    {"edge_x", &Mag::edge_x, finite, "m", "knife: tangential position of the cut-off edge"},
+    {"map_spacing", &Mag::map_spacing, positive, "m", "knife: grid spacing of the tabulated field"},
+});
+constexpr auto magnetization_fields = std::to_array<Field<Mz>>({
+    {"curve", &Mz::curve, finite, "", "M(H): linear (saturating), langevin or froehlich_kennelly"},
+    {"susceptibility", &Mz::susceptibility, positive, "", "initial susceptibility chi = dM/dH"},
+    {"saturation", &Mz::saturation, positive, "A/m", "saturation magnetization M_s of the toner"},
+    {"dipole_interactions", &Mz::dipole_interactions, finite, "",
+     "fields of the magnetized particles on each other (truncated dipole sums)"},
+    {"dipole_cutoff", &Mz::dipole_cutoff, positive, "m", "cut-off r_c of the dipole sums"},
+    {"dipole_interval", &Mz::dipole_interval, at_least_one, "",
+     "steps between dipole-sum updates (the moments' fields are lagged in between)"},
+});
+constexpr auto electric_fields = std::to_array<Field<Ele>>({
+    {"enabled", &Ele::enabled, finite, "", "electric forces and the charge model"},
+    {"drum_voltage", &Ele::drum_voltage, finite, "V", "DI-drum track voltage"},
+    {"layer_thickness", &Ele::layer_thickness, positive, "m", "SiOx layer on the drum, d_l"},
+    {"layer_permittivity", &Ele::layer_permittivity, positive, "", "relative permittivity of the layer"},
+    {"footprint", &Ele::footprint, positive, "", "alpha: area alpha R^2 per particle in the bulk (eq. 6.10)"},
+    {"bulk_force_factor", &Ele::bulk_force_factor, positive, "",
+     "0.5: conductor pressure sigma E/2; 1: eq. 6.10 as printed (sigma E)"},
+    {"range", &Ele::range, positive, "m", "gap within which a particle couples to the drum"},
+    {"c_id", &Ele::c_id, positive, "F", "capacitance to the drum within the range"},
+    {"c_ul", &Ele::c_ul, positive, "F", "capacitance to the drum when touching it"},
+    {"r_tt", &Ele::r_tt, positive, "ohm", "toner-toner contact resistance"},
+    {"r_ti", &Ele::r_ti, positive, "ohm", "toner-imaging roller contact resistance"},
+    {"r_ul", &Ele::r_ul, positive, "ohm", "leakage resistance through the layer when touching"},
+    {"path_interval", &Ele::path_interval, at_least_one, "", "steps between conducting-path searches"},
+});
 constexpr auto output_fields = std::to_array<Field<Out>>({
     {"timeseries_interval", &Out::timeseries_interval, positive, "s",
      "simulated time between time-series rows", ">= simulation.dt"},
@@ -209,6 +258,10 @@ void for_each_table(Fn&& fn) {
   fn(Table<Rol>{"rollers", &Config::rollers, rollers_fields, "imaging roller and DI-drum"});
   fn(Table<Ton>{"toner", &Config::toner, toner_fields, "toner particles, initial layer"});
   for (const auto& c : contact_tables) fn(Table<Con>{c.path, c.member, contact_fields, c.doc});
+  fn(Table<Mag>{"magnet", &Config::magnet, magnet_fields, "the magnet inside the imaging roller"});
+  fn(Table<Mz>{"magnetization", &Config::magnetization, magnetization_fields,
+               "magnetization of the toner and dipole interactions"});
+  fn(Table<Ele>{"electric", &Config::electric, electric_fields, "electric forces and charge model"});
   fn(Table<Out>{"output", &Config::output, output_fields, "what a run writes"});
 }
 
@@ -298,6 +351,14 @@ void read(std::array<double, 2>& out, const toml::node& n, const Where& w) {
     out[i] =
         read_number(*a->get(i), {w.source, cat(w.key, "[", std::to_string(i), "]"), a->get(i)});
 }
+void read(bool& out, const toml::node& n, const Where& w) {
+  if (!n.is_boolean()) fail(w, "expected true or false, got " + type_name(n));
+  out = n.as_boolean()->get();
+}
+void read(std::string& out, const toml::node& n, const Where& w) {
+  if (!n.is_string()) fail(w, "expected a string, got " + type_name(n));
+  out = n.as_string()->get();
+}
 template <Enum E>
 void read(E& out, const toml::node& n, const Where& w) {
   const auto* s = n.as_string();
@@ -321,6 +382,15 @@ std::string write(std::uint64_t v) {
 std::string write(const std::array<double, 2>& v) {
   return cat("[", write(v[0]), ", ", write(v[1]), "]");
 }
+std::string write(bool v) { return v ? "true" : "false"; }
+std::string write(const std::string& v) {
+  std::string q = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
 template <Enum E>
 std::string write(E v) {
   for (const auto& n : names_of(E{}))
@@ -334,6 +404,8 @@ std::string range_text(std::uint64_t, const Bound&) { return std::string(seed_ra
 std::string range_text(const std::array<double, 2>&, const Bound& b) {
   return b.lo == -inf && b.hi == inf ? "2 finite numbers" : "2 numbers, each " + b.text();
 }
+std::string range_text(bool, const Bound&) { return "true or false"; }
+std::string range_text(const std::string&, const Bound&) { return "a string"; }
 template <Enum E>
 std::string range_text(E, const Bound&) {
   return choices<E>();
@@ -398,6 +470,13 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
                 " m (adhesive pairs must be in the neighbour list), got ",
                 num(law.pull_off_distance), " m"));
   }
+  const MagnetConfig& mag = cfg.magnet;
+  require(mag.model != MagnetModel::map || !mag.map_file.empty(), "magnet.map_file",
+          "must name a field map (.h5 or .csv) when magnet.model = \"map\"");
+  require(mag.model != MagnetModel::knife || mag.depth + mag.block_height < cfg.rollers.imaging_radius,
+          "magnet.block_height",
+          cat("depth + block_height must be < rollers.imaging_radius = ", num(cfg.rollers.imaging_radius),
+              " m (the magnet sits inside the roller), got ", num(mag.depth + mag.block_height), " m"));
   const TonerConfig& toner = cfg.toner;
   require(toner.cluster == ClusterShape::single || open_unit.contains(toner.centre_distance_ratio),
           "toner.centre_distance_ratio",

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -204,7 +205,11 @@ FieldMap load_field_map_csv(const std::string& path) {
     bx[node] = rows[k].v[2];
     by[node] = rows[k].v[3];
   }
-  return FieldMap({ax.origin, ay.origin, ax.spacing, ay.spacing, ax.n, ay.n}, bx, by);
+  try {
+    return FieldMap({ax.origin, ay.origin, ax.spacing, ay.spacing, ax.n, ay.n}, bx, by);
+  } catch (const std::invalid_argument& e) {  // e.g. a grid that overflows the double range
+    fail(path, e.what());
+  }
 }
 
 FieldMap load_field_map_hdf5(const std::string& path) {

@@ -1,19 +1,24 @@
 #include "core/particle_store.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace tonerdem {
 
 template <class F>
 void ParticleStore::for_each_body_column(F&& f) {
-  for (auto* c : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &mass, &inv_mass, &inv_inertia})
+  for (auto* c : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &mass, &inv_mass, &inv_inertia,
+                  &volume, &charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy,
+                  &path_resistance})
     f(*c);
   for (auto* c : {&first_sphere, &sphere_count, &body_id}) f(*c);
+  f(drum_exposed);
 }
 
 template <class F>
 void ParticleStore::for_each_sphere_column(F&& f) {
-  for (auto* c : {&sx, &sy, &svx, &svy, &somega, &radius, &offset_x, &offset_y, &sfx, &sfy, &storque})
+  for (auto* c : {&sx, &sy, &svx, &svy, &somega, &radius, &offset_x, &offset_y, &sfx, &sfy, &storque,
+                  &rel_x, &rel_y})
     f(*c);
   for (auto* c : {&sphere_id, &owner}) f(*c);
   f(material);
@@ -30,6 +35,10 @@ BodyIndex ParticleStore::add_body(const ClusterTemplate& t, double r, double rho
   mass.push_back(m.mass);
   inv_mass.push_back(1.0 / m.mass);
   inv_inertia.push_back(1.0 / m.inertia);
+  volume.push_back(m.mass / rho);
+  for (auto* c : {&charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy}) c->push_back(0.0);
+  path_resistance.push_back(std::numeric_limits<double>::infinity());
+  drum_exposed.push_back(0);
   first_sphere.push_back(static_cast<std::uint32_t>(sphere_total()));
   sphere_count.push_back(static_cast<std::uint32_t>(t.size()));
   body_id.push_back(next_body_id_++);
@@ -38,6 +47,8 @@ BodyIndex ParticleStore::add_body(const ClusterTemplate& t, double r, double rho
     const double ox = t.offset_x[k] * r, oy = t.offset_y[k] * r;
     offset_x.push_back(ox);
     offset_y.push_back(oy);
+    rel_x.push_back(c * ox - s * oy);
+    rel_y.push_back(s * ox + c * oy);
     sx.push_back(px + c * ox - s * oy);
     sy.push_back(py + s * ox + c * oy);
     for (auto* col : {&svx, &svy, &somega, &sfx, &sfy, &storque}) col->push_back(0.0);
@@ -83,8 +94,8 @@ kernels::SphereView ParticleStore::spheres() const {
 }
 
 kernels::SphereKinematics ParticleStore::kinematics() {
-  return {offset_x.data(), offset_y.data(), sx.data(), sy.data(), svx.data(), svy.data(),
-          somega.data()};
+  return {offset_x.data(), offset_y.data(), rel_x.data(), rel_y.data(), sx.data(), sy.data(),
+          svx.data(), svy.data(), somega.data()};
 }
 
 kernels::SphereForces ParticleStore::sphere_forces() { return {sfx.data(), sfy.data(), storque.data()}; }

@@ -17,8 +17,14 @@ class ParticleStore {
   // Bodies: pose, velocity, loads, inertia (SI units).
   std::vector<double> x, y, theta, vx, vy, omega, fx, fy, torque, mass, inv_mass, inv_inertia;
   std::vector<std::uint32_t> first_sphere, sphere_count, body_id;
+  std::vector<double> volume;  ///< sum of the sphere volumes (magnetization) [m^3]
+  // Field state of the bodies (core/field_physics.hpp): charge and magnetic moment, and the
+  // dipole field and force and the conducting-path resistance held between their updates.
+  std::vector<double> charge, mag_x, mag_y, dipole_bx, dipole_by, dipole_fx, dipole_fy, path_resistance;
+  std::vector<std::uint8_t> drum_exposed;  ///< faces the drum (screening), set with the paths
   // Spheres: world state (derived from the body), geometry, loads.
   std::vector<double> sx, sy, svx, svy, somega, radius, offset_x, offset_y, sfx, sfy, storque;
+  std::vector<double> rel_x, rel_y;  ///< world-frame offset from the body centre (set with sx, sy)
   std::vector<std::uint32_t> sphere_id, owner;
   std::vector<std::uint8_t> material;
 

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "core/field_setup.hpp"
 #include "core/rng.hpp"
 
 namespace tonerdem {
@@ -108,6 +109,8 @@ Scenario build_settling_scenario(const Config& c) {
       break;
     }
   }
+  setup.fields = make_field_setup(
+      c, {-half, half, rc.imaging_radius, rc.gap, rc.drum_radius, 0 /* imaging roller: boundary 0 */});
   return s;
 }
 

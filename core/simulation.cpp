@@ -21,6 +21,7 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   for (const RollerSpec& r : setup_.rollers)
     rollers_.push_back({r.cx, r.cy, r.radius, r.omega, 0.0, r.profile.data(),
                         static_cast<int>(r.profile.size()), r.material});
+  if (setup_.fields) fields_.emplace(*setup_.fields);
   contacts_.resize_spheres(p_.sphere_total());
   sync_spheres();
   rebuild();
@@ -103,6 +104,7 @@ void Simulation::compute_loads(double history_dt) {
                                  rollers_.data(), static_cast<int>(rollers_.size()), laws,
                                  history_dt, contacts_.boundary_state(), f);
   kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
+  if (fields_) fields_->add_loads(p_, contacts_, setup_.box, history_dt, step_);
 }
 
 Diagnostics Simulation::diagnostics() const {

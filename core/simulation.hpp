@@ -11,6 +11,7 @@
 
 #include "core/contact_laws.hpp"
 #include "core/contact_store.hpp"
+#include "core/field_physics.hpp"
 #include "core/particle_store.hpp"
 #include "kernels/neighbor_list.hpp"
 
@@ -35,6 +36,8 @@ struct SimulationSetup {
   int rebuild_every = 0;      ///< additionally rebuild every N steps (0: displacement rule only)
   /// Bodies whose centre leaves [first, second] in x are removed (outflow); none if empty.
   std::optional<std::pair<double, double>> keep_x;
+  /// Magnetic, electric and charge physics on the bodies; none: contacts and body force only.
+  std::optional<FieldSetup> fields;
 };
 
 struct Diagnostics {
@@ -81,6 +84,7 @@ class Simulation {
   SimulationSetup setup_;
   ContactStore contacts_;
   std::vector<kernels::Roller> rollers_;
+  std::optional<FieldPhysics> fields_;
   kernels::NeighborScratch scratch_;
   std::vector<double> x_at_build_, y_at_build_;
   std::uint64_t step_ = 0, rebuilds_ = 0;

@@ -152,7 +152,8 @@ void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_wall
         const Roller& rl = rollers[w - n_walls];
         const double dx = s.x[i] - rl.cx, dy = s.y[i] - rl.cy;
         const double d = std::sqrt(dx * dx + dy * dy);
-        const double surface = rl.radius + profile_offset(rl, std::atan2(dy, dx));
+        const double surface =
+            rl.profile_n == 0 ? rl.radius : rl.radius + profile_offset(rl, std::atan2(dy, dx));
         xi = s.radius[i] + surface - d;
         r = d;
         r_star = s.radius[i] * surface / (s.radius[i] + surface);

@@ -59,6 +59,8 @@ void sync_spheres(const BodyView& b, SphereKinematics s) {
     for (std::uint32_t k = first; k < last; ++k) {
       const double rx = c * s.offset_x[k] - sn * s.offset_y[k];
       const double ry = sn * s.offset_x[k] + c * s.offset_y[k];
+      s.rel_x[k] = rx;
+      s.rel_y[k] = ry;
       s.x[k] = b.x[i] + rx;
       s.y[k] = b.y[i] + ry;
       s.vx[k] = b.vx[i] - b.omega[i] * ry;
@@ -79,12 +81,10 @@ void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces
       b.torque[i] = 0.0 + f.torque[f0];
       continue;
     }
-    const double c = std::cos(b.theta[i]), sn = std::sin(b.theta[i]);
     double fx = b.mass[i] * gx, fy = b.mass[i] * gy, tq = 0.0;
     const std::uint32_t first = b.first_sphere[i], last = first + b.sphere_count[i];
     for (std::uint32_t k = first; k < last; ++k) {
-      const double rx = c * s.offset_x[k] - sn * s.offset_y[k];
-      const double ry = sn * s.offset_x[k] + c * s.offset_y[k];
+      const double rx = s.rel_x[k], ry = s.rel_y[k];
       fx += f.fx[k];
       fy += f.fy[k];
       tq += f.torque[k] + rx * f.fy[k] - ry * f.fx[k];

@@ -18,7 +18,8 @@ void newmark_advance(BodyView b, double dt, const PeriodicBox& box);
 /// World position, velocity and spin of every sphere from its body's pose and velocity.
 void sync_spheres(const BodyView& b, SphereKinematics s);
 
-/// Body loads from sphere loads: F = sum f + m g, M = sum (t + r x f), r = R(theta) offset.
+/// Body loads from sphere loads: F = sum f + m g, M = sum (t + r x f), r = R(theta) offset (the
+/// rel_x, rel_y written by the last sync_spheres).
 void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
                        double gy);
 

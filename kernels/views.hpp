@@ -78,6 +78,8 @@ struct BodyView {
 struct SphereKinematics {
   const double* __restrict offset_x = nullptr;
   const double* __restrict offset_y = nullptr;
+  double* __restrict rel_x = nullptr;  ///< R(theta) offset, written by sync_spheres
+  double* __restrict rel_y = nullptr;
   double* __restrict x = nullptr;
   double* __restrict y = nullptr;
   double* __restrict vx = nullptr;

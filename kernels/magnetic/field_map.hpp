@@ -69,7 +69,7 @@ class FieldMap {
 
  private:
   /// Per node: value and derivatives in index units (h dF/dx, h dF/dy, hx hy d2F/dxdy), for
-  /// component 0 (Bx) and 1 (By). 64 bytes: one cache line per node.
+  /// component 0 (Bx) and 1 (By): 64 bytes, all a query needs from the node.
   struct Node {
     double f[2], fs[2], ft[2], fst[2];
   };

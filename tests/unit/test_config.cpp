@@ -22,47 +22,9 @@ using tonerdem::load_config;
 
 namespace {
 
-// Written out by hand (not through the config layer's own tables) so a key the tables miss shows.
-void require_same_contact(const ContactConfig& a, const ContactConfig& b) {
-  REQUIRE(a.restitution == b.restitution);
-  REQUIRE(a.contact_time == b.contact_time);
-  REQUIRE(a.mu_static == b.mu_static);
-  REQUIRE(a.mu_dynamic == b.mu_dynamic);
-  REQUIRE(a.tangential_stiffness_ratio == b.tangential_stiffness_ratio);
-  REQUIRE(a.tangential_damping_ratio == b.tangential_damping_ratio);
-  REQUIRE(a.adhesion == b.adhesion);
-  REQUIRE(a.hamaker_constant == b.hamaker_constant);
-  REQUIRE(a.adhesion_z0 == b.adhesion_z0);
-  REQUIRE(a.pull_off_distance == b.pull_off_distance);
-}
-
-void require_same(const Config& a, const Config& b) {
-  REQUIRE(a.simulation.dt == b.simulation.dt);
-  REQUIRE(a.simulation.duration == b.simulation.duration);
-  REQUIRE(a.simulation.integrator == b.simulation.integrator);
-  REQUIRE(a.simulation.seed == b.simulation.seed);
-  REQUIRE(a.simulation.skin == b.simulation.skin);
-  REQUIRE(a.domain.width == b.domain.width);
-  REQUIRE(a.domain.gravity[0] == b.domain.gravity[0]);
-  REQUIRE(a.domain.gravity[1] == b.domain.gravity[1]);
-  REQUIRE(a.rollers.imaging_radius == b.rollers.imaging_radius);
-  REQUIRE(a.rollers.imaging_surface_speed == b.rollers.imaging_surface_speed);
-  REQUIRE(a.rollers.drum_radius == b.rollers.drum_radius);
-  REQUIRE(a.rollers.drum_surface_speed == b.rollers.drum_surface_speed);
-  REQUIRE(a.rollers.gap == b.rollers.gap);
-  REQUIRE(a.toner.count == b.toner.count);
-  REQUIRE(a.toner.radius_mean == b.toner.radius_mean);
-  REQUIRE(a.toner.radius_spread == b.toner.radius_spread);
-  REQUIRE(a.toner.density == b.toner.density);
-  REQUIRE(a.toner.cluster == b.toner.cluster);
-  REQUIRE(a.toner.centre_distance_ratio == b.toner.centre_distance_ratio);
-  REQUIRE(a.toner.fill_height == b.toner.fill_height);
-  require_same_contact(a.toner_toner, b.toner_toner);
-  require_same_contact(a.toner_imaging_roller, b.toner_imaging_roller);
-  require_same_contact(a.toner_drum, b.toner_drum);
-  REQUIRE(a.output.timeseries_interval == b.output.timeseries_interval);
-  REQUIRE(a.output.snapshot_interval == b.output.snapshot_interval);
-}
+// Compiler-generated comparison of every member (not through the config layer's own tables), so
+// a key the tables miss shows.
+void require_same(const Config& a, const Config& b) { REQUIRE(a == b); }
 
 Config load(const std::string& text) { return load_config(text, "config.toml"); }
 
@@ -73,7 +35,7 @@ TEST_CASE("the default config text loads to Config{} exactly", "[config]") {
   require_same(load(""), Config{});
 }
 
-TEST_CASE("the default config text comments every one of the 51 keys", "[config]") {
+TEST_CASE("the default config text comments every one of the 78 keys", "[config]") {
   std::istringstream text(tonerdem::default_config_toml());
   std::string line;
   std::string previous;
@@ -87,7 +49,7 @@ TEST_CASE("the default config text comments every one of the 51 keys", "[config]
     }
     previous = line;
   }
-  REQUIRE(keys == 51);
+  REQUIRE(keys == 78);
 }
 
 TEST_CASE("a file overrides only the keys it gives; integers are accepted for floats", "[config]") {

@@ -284,7 +284,7 @@ TEST_CASE("self-consistent moments converge at the contraction rate", "[dipole-s
   CHECK(q < 1.0);  // ~0.92 chi for touching spheres on a perfect lattice (docs §4)
   std::vector<double> px = s.l.mx, py = s.l.my;
   double prev = 0.0, worst_ratio = 0.0;
-  for (int k = 0; k < 12; ++k) {
+  for (int k = 0; k < 8; ++k) {  // while the steps stay far above round-off
     s.iterate(0.0, 1);
     const double step = s.distance(px, py);
     if (k > 0) worst_ratio = std::max(worst_ratio, step / prev);

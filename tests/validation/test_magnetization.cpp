@@ -75,7 +75,7 @@ TEST_CASE("the curves are monotonic, bounded by M_s, and their slopes are dM/dH"
       const double fd = (magnetization(p, h + dh) - magnetization(p, h - dh)) / (2 * dh);
       max_slope_err = std::max(max_slope_err, std::abs(fd - slope) / p.chi);
     }
-    INFO("law " << static_cast<int>(law) << " measured: slope vs FD " << max_slope_err);
+    INFO("measured: law " << static_cast<int>(law) << " slope vs FD " << max_slope_err);
     CHECK(monotonic);
     CHECK(bounded);
     CHECK(slope_ok);
@@ -133,8 +133,8 @@ TEST_CASE("the moment is M(H) V along B and zero at B = 0", "[magnetization]") {
       const double want = magnetization(p, b_abs / kMu0) * volume;
       max_mag = std::max(max_mag, std::abs(m_abs - want) / want);
     }
-    INFO("law " << static_cast<int>(law) << " measured: sin(m, B) " << max_dir << ", |m| "
-                << max_mag);
+    INFO("measured: law " << static_cast<int>(law) << " sin(m, B) " << max_dir << ", |m| "
+                          << max_mag);
     CHECK(max_dir < 1e-15);
     CHECK(max_mag < 1e-14);
     const Vec2 zero = magnetic_moment(p, {0.0, 0.0}, volume);

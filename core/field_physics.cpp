@@ -1,0 +1,134 @@
+#include "core/field_physics.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <limits>
+
+namespace tonerdem {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+namespace mag = kernels::magnetic;
+
+}  // namespace
+
+FieldPhysics::FieldPhysics(FieldSetup setup) : setup_(std::move(setup)) {
+  if (setup_.magnet) mag::validate_magnetization(setup_.magnetization);
+}
+
+void FieldPhysics::add_loads(ParticleStore& p, const ContactStore& contacts,
+                             const kernels::PeriodicBox& box, double dt, std::uint64_t step) {
+  if (setup_.magnet) add_magnetic(p, box, step);
+  if (setup_.electric) add_electric(p, contacts, dt, step);
+}
+
+void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step) {
+  const std::size_t n = p.body_count();
+  const mag::FieldMap& field = *setup_.magnet;
+  // Moments from the magnet's field plus the lagged field of the other particles; force of the
+  // magnet on them (eq. 5.19, 5.21).
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const mag::FieldSample s = field.sample(p.x[i], p.y[i]);
+    const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
+    const mag::Vec2 m = mag::magnetic_moment(setup_.magnetization, b, p.volume[i]);
+    p.mag_x[i] = m.x;
+    p.mag_y[i] = m.y;
+    const std::array<double, 2> f = mag::magnet_force(m, s.grad);
+    p.fx[i] += f[0];
+    p.fy[i] += f[1];
+  }
+  if (!setup_.dipoles) return;
+  // Dipole field and force of the others (eq. 5.23-5.24), refreshed every dipole_interval steps
+  // and held in between (docs/physics-dipoles.md).
+  if (step % setup_.dipole_interval == 0)
+    dipole_sum_.compute(n, p.body_id.data(), p.x.data(), p.y.data(), p.mag_x.data(), p.mag_y.data(),
+                        box, setup_.dipole_cutoff, p.dipole_bx.data(), p.dipole_by.data(),
+                        p.dipole_fx.data(), p.dipole_fy.data());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.fx[i] += p.dipole_fx[i];
+    p.fy[i] += p.dipole_fy[i];
+  }
+}
+
+void FieldPhysics::update_paths(ParticleStore& p, const ContactStore& contacts) {
+  const ElectricConfig& e = setup_.electric_params;
+  edges_.clear();
+  ground_.clear();
+  const auto& pairs = contacts.pairs();
+  const auto& touching = contacts.pair_touching();
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (touching[k]) edges_.push_back({p.owner[pairs[k].a], p.owner[pairs[k].b], e.r_tt});
+  if (setup_.imaging_roller_boundary >= 0) {
+    const std::uint8_t* on_roller = contacts.boundary_touching(setup_.imaging_roller_boundary);
+    for (std::size_t s = 0; s < p.sphere_total(); ++s)
+      if (on_roller[s]) ground_.push_back({p.owner[s], e.r_ti});
+  }
+  kernels::least_resistance_to_ground(p.body_count(), p.body_id.data(), edges_, ground_,
+                                      path_scratch_, paths_);
+  p.path_resistance.assign(paths_.resistance.begin(), paths_.resistance.end());
+}
+
+void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts, double dt,
+                                std::uint64_t step) {
+  const ElectricConfig& e = setup_.electric_params;
+  const std::size_t n = p.body_count();
+  if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts);
+  for (auto* v : {&gap_, &tangential_, &radius_, &capacitance_, &leak_, &delta_v_}) v->resize(n);
+  nearest_.resize(n);
+  // Each body's sphere nearest the drum surface: its gap, radius and tangential coordinate.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double best = inf;
+    std::uint32_t near = p.first_sphere[i];
+    for (std::uint32_t s = p.first_sphere[i]; s < p.first_sphere[i] + p.sphere_count[i]; ++s) {
+      const double dx = p.sx[s] - setup_.drum_cx, dy = p.sy[s] - setup_.drum_cy;
+      const double g = std::sqrt(dx * dx + dy * dy) - setup_.drum_radius - p.radius[s];
+      if (g < best) {
+        best = g;
+        near = s;
+      }
+    }
+    gap_[i] = best;
+    nearest_[i] = near;
+    radius_[i] = p.radius[near];
+    tangential_[i] = p.sx[near];
+  }
+  // Screening (which particles face the drum) changes on the time scale of the paths.
+  if (step % static_cast<std::uint64_t>(e.path_interval) == 0 || p.drum_exposed.size() != n) {
+    const double bin = 0.5 * *std::min_element(radius_.begin(), radius_.end());
+    const double origin = *std::min_element(tangential_.begin(), tangential_.end());
+    p.drum_exposed.resize(n);
+    kernels::mark_exposed(n, tangential_.data(), gap_.data(), radius_.data(), p.body_id.data(),
+                          {origin, bin, 0.0}, e.range, screening_, p.drum_exposed.data());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool touching = gap_[i] <= 0.0, exposed = p.drum_exposed[i] && gap_[i] < e.range;
+    capacitance_[i] = exposed ? (touching ? e.c_ul : e.c_id) : 0.0;
+    leak_[i] = touching && exposed ? e.r_ul : inf;
+  }
+  kernels::update_charges(n, p.path_resistance.data(), capacitance_.data(), leak_.data(),
+                          e.drum_voltage, dt, p.charge.data(), delta_v_.data());
+  // Force towards the drum: bulk form on touching particles, sphere-plane form within range.
+  const double eps_layer = e.layer_permittivity * kernels::kEpsilon0;
+  const double d_equiv = e.layer_thickness / e.layer_permittivity;  // air-equivalent layer
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (capacitance_[i] == 0.0 || delta_v_[i] == 0.0) continue;
+    const double r = radius_[i], dv = delta_v_[i];
+    const double f = gap_[i] <= 0.0
+                         ? e.bulk_force_factor * eps_layer * e.footprint * r * r * dv * dv /
+                               (e.layer_thickness * e.layer_thickness)
+                         : sphere_plane_.force(r, gap_[i] + d_equiv, dv);
+    const std::uint32_t s = nearest_[i];
+    const double ux = setup_.drum_cx - p.sx[s], uy = setup_.drum_cy - p.sy[s];
+    const double inv = 1.0 / std::sqrt(ux * ux + uy * uy);
+    const double fx = f * ux * inv, fy = f * uy * inv;
+    p.fx[i] += fx;
+    p.fy[i] += fy;
+    p.torque[i] += (p.sx[s] - p.x[i]) * fy - (p.sy[s] - p.y[i]) * fx;  // applied at the sphere
+  }
+}
+
+}  // namespace tonerdem
