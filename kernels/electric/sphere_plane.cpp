@@ -55,8 +55,8 @@ SeriesValue series(const Bispherical& b) {
     const double inv_sinh_n = 1.0 / std::sinh(na);
     const double coth_n = 1.0 / std::tanh(na);
     const double t = (n * coth_n - b.coth_alpha) * inv_sinh_n;
-    const double dt =
-        (inv_sinh1_sq - n * n * inv_sinh_n * inv_sinh_n) * inv_sinh_n - n * coth_n * t;
+    const double n2 = static_cast<double>(n) * n;  // n exceeds 46341 near contact: no int square
+    const double dt = (inv_sinh1_sq - n2 * inv_sinh_n * inv_sinh_n) * inv_sinh_n - n * coth_n * t;
     f.add(t);
     df.add(dt);
     if (na > 2.0 && t * tail_factor <= kTailTolerance * f.value() &&
