@@ -2,6 +2,7 @@
 // (docs/physics-fields.md).
 //   forces sphere-plane  electrostatic force on a grounded sphere near a plane at voltage V
 //   forces dipole-pair   magnetic force on point dipole 1 from point dipole 2
+//   forces magnet        the magnet's field, its gradient and the force on a default toner particle
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,10 @@
 
 #include "apps/commands.hpp"
 #include "apps/json.hpp"
+#include "core/cluster_template.hpp"
+#include "core/config_toml.hpp"
 #include "core/errors.hpp"
+#include "core/field_setup.hpp"
 #include "kernels/electric/sphere_plane.hpp"
 #include "kernels/magnetic/dipole.hpp"
 
@@ -22,6 +26,41 @@ struct SpherePlaneOptions {
   double radius = 0.0, gap = 0.0, voltage = 0.0;
   bool json = false;
 };
+
+struct MagnetOptions {
+  std::string config;
+  double x = 0.0, y = 0.0;
+  bool json = false;
+};
+
+/// B, grad B of the configured magnet at (x, y) in the nip frame, and the moment of and force on a
+/// default toner particle there (mean radius, configured cluster; no dipole fields of others).
+void run_magnet(const MagnetOptions& o) {
+  namespace mag = kernels::magnetic;
+  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
+                                    : load_config_file(o.config);
+  if (c.magnet.model == MagnetModel::none) throw InputError("magnet.model is \"none\": no magnet");
+  const std::optional<FieldSetup> f = make_field_setup(c, nip_geometry(c));
+  const mag::FieldSample s = f->magnet->sample(o.x, o.y);
+  if (!s.inside) throw InputError("the point is outside the magnet's field map");
+  const ClusterTemplate shape = ClusterTemplate::from_config(c.toner.cluster, c.toner.centre_distance_ratio);
+  const double volume = cluster_mass(shape, c.toner.radius_mean, 1.0).mass;  // density 1: volume
+  const mag::Vec2 m = mag::magnetic_moment(f->magnetization, s.b, volume);
+  const std::array<double, 2> force = mag::magnet_force(m, s.grad);
+  if (o.json) {
+    JsonObject j;
+    j.add("bx_T", s.b.x).add("by_T", s.b.y);
+    j.add("dbx_dx_T_per_m", s.grad.xx).add("dbx_dy_T_per_m", s.grad.xy);
+    j.add("dby_dx_T_per_m", s.grad.yx).add("dby_dy_T_per_m", s.grad.yy);
+    j.add("mx_A_m2", m.x).add("my_A_m2", m.y).add("fx_N", force[0]).add("fy_N", force[1]);
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("B = (%.6g, %.6g) T, grad B = [[%.6g, %.6g], [%.6g, %.6g]] T/m\n", s.b.x, s.b.y,
+                s.grad.xx, s.grad.xy, s.grad.yx, s.grad.yy);
+    std::printf("toner particle: m = (%.6g, %.6g) A m^2, F = (%.6g, %.6g) N\n", m.x, m.y, force[0],
+                force[1]);
+  }
+}
 
 struct DipolePairOptions {
   std::string m1, m2, r;
@@ -109,6 +148,15 @@ void register_forces(CLI::App& app) {
   d->add_option("--r", dp->r, "offset x1 - x2 [m], RX,RY, non-zero")->required();
   d->add_flag("--json", dp->json, R"(print one JSON object {"fx_N": ..., "fy_N": ...})");
   d->callback([dp] { run_dipole_pair(*dp); });
+
+  auto mo = std::make_shared<MagnetOptions>();
+  CLI::App* mg = forces->add_subcommand(
+      "magnet", "Magnet field and force on a default toner particle at a point of the nip");
+  mg->add_option("--config", mo->config, "TOML configuration (default: the embedded one)");
+  mg->add_option("--x", mo->x, "x in the nip frame [m] (imaging roller top at y = 0)")->required();
+  mg->add_option("--y", mo->y, "y in the nip frame [m]")->required();
+  mg->add_flag("--json", mo->json, "print one JSON object");
+  mg->callback([mo] { run_magnet(*mo); });
 }
 
 }  // namespace tonerdem::cli

@@ -28,6 +28,7 @@ CollisionResult run_collision(const CollisionRequest& q) {
   cc.restitution = q.restitution;
   cc.contact_time = q.contact_time;
   cc.mu_static = cc.mu_dynamic = 0.0;
+  cc.adhesion = AdhesionKind::none;  // the spring-dashpot alone
 
   SimulationSetup setup;
   setup.integrator = to_kernel(q.integrator);

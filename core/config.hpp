@@ -20,7 +20,9 @@ struct ContactConfig {
   double mu_dynamic = 0.4;      ///< kinetic Coulomb coefficient [-], 0 <= mu_d <= mu_s
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_s / k [-], > 0
   double tangential_damping_ratio = 0.0;          ///< gamma_t / gamma_n [-], >= 0
-  AdhesionKind adhesion = AdhesionKind::none;     ///< Hamaker adhesion model (docs/PHYSICS.md §2.4)
+  /// Hamaker adhesion (docs/PHYSICS.md §2.4). Default: eq. 4.1 as the paper uses it (d = centre
+  /// distance, ~1e-16 N); the surface form (~1e-7 N) would exceed the magnet's pull (~1e-9 N).
+  AdhesionKind adhesion = AdhesionKind::centre_distance;
   double hamaker_constant = 1e-19;                ///< A [J], >= 0
   double adhesion_z0 = 0.4e-9;                    ///< minimum surface separation [m], > 0
   double pull_off_distance = 100e-9;              ///< gap at which an adhesive contact ends [m], > z0

@@ -35,6 +35,8 @@ class ContactStore {
   const std::vector<kernels::SpherePair>& pairs() const { return pairs_; }
   const std::vector<double>& pair_eta() const { return eta_; }
   const std::vector<std::uint8_t>& pair_touching() const { return touching_; }
+  /// Largest boundary overlap of each sphere, from the last evaluation [m].
+  const std::vector<double>& boundary_overlap() const { return boundary_overlap_; }
   /// Touching flags of boundary w (walls first, then rollers), one per sphere.
   const std::uint8_t* boundary_touching(int w) const {
     return boundary_touching_.data() + static_cast<std::size_t>(w) * boundary_overlap_.size();

@@ -19,7 +19,7 @@ FieldPhysics::FieldPhysics(FieldSetup setup) : setup_(std::move(setup)) {
 void FieldPhysics::add_loads(ParticleStore& p, const ContactStore& contacts,
                              const kernels::PeriodicBox& box, double dt, std::uint64_t step) {
   if (setup_.magnet) add_magnetic(p, box, step);
-  if (setup_.electric) add_electric(p, contacts, dt, step);
+  if (setup_.electric) add_electric(p, contacts, box, dt, step);
 }
 
 void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step) {
@@ -52,29 +52,38 @@ void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& bo
   }
 }
 
-void FieldPhysics::update_paths(ParticleStore& p, const ContactStore& contacts) {
+void FieldPhysics::update_paths(ParticleStore& p, const ContactStore& contacts,
+                                const kernels::PeriodicBox& box) {
   const ElectricConfig& e = setup_.electric_params;
   edges_.clear();
   ground_.clear();
+  // Conducting contacts are overlapping ones (an adhesive contact within its pull-off gap is
+  // active mechanically but not a conductor).
   const auto& pairs = contacts.pairs();
   const auto& touching = contacts.pair_touching();
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    if (touching[k]) edges_.push_back({p.owner[pairs[k].a], p.owner[pairs[k].b], e.r_tt});
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!touching[k]) continue;
+    const std::uint32_t a = pairs[k].a, b = pairs[k].b;
+    const double dx = box.dx(p.sx[b] - p.sx[a]), dy = box.dy(p.sy[b] - p.sy[a]);
+    const double reach = p.radius[a] + p.radius[b];
+    if (dx * dx + dy * dy < reach * reach) edges_.push_back({p.owner[a], p.owner[b], e.r_tt});
+  }
   if (setup_.imaging_roller_boundary >= 0) {
     const std::uint8_t* on_roller = contacts.boundary_touching(setup_.imaging_roller_boundary);
+    const std::vector<double>& overlap = contacts.boundary_overlap();
     for (std::size_t s = 0; s < p.sphere_total(); ++s)
-      if (on_roller[s]) ground_.push_back({p.owner[s], e.r_ti});
+      if (on_roller[s] && overlap[s] > 0.0) ground_.push_back({p.owner[s], e.r_ti});
   }
   kernels::least_resistance_to_ground(p.body_count(), p.body_id.data(), edges_, ground_,
                                       path_scratch_, paths_);
   p.path_resistance.assign(paths_.resistance.begin(), paths_.resistance.end());
 }
 
-void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts, double dt,
-                                std::uint64_t step) {
+void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
+                                const kernels::PeriodicBox& box, double dt, std::uint64_t step) {
   const ElectricConfig& e = setup_.electric_params;
   const std::size_t n = p.body_count();
-  if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts);
+  if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts, box);
   for (auto* v : {&gap_, &tangential_, &radius_, &capacitance_, &leak_, &delta_v_}) v->resize(n);
   nearest_.resize(n);
   // Each body's sphere nearest the drum surface: its gap, radius and tangential coordinate.

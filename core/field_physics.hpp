@@ -47,8 +47,9 @@ class FieldPhysics {
 
  private:
   void add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step);
-  void add_electric(ParticleStore& p, const ContactStore& contacts, double dt, std::uint64_t step);
-  void update_paths(ParticleStore& p, const ContactStore& contacts);
+  void add_electric(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box,
+                    double dt, std::uint64_t step);
+  void update_paths(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box);
 
   FieldSetup setup_;
   kernels::SpherePlaneForceTable sphere_plane_;

@@ -48,6 +48,11 @@ mag::FieldMap load_map(const std::string& path) {
 
 }  // namespace
 
+NipGeometry nip_geometry(const Config& c) {
+  const double half = 0.5 * c.domain.width;
+  return {-half, half, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius, 0};
+}
+
 mag::MagnetBlock knife_block(const MagnetConfig& m) {
   mag::MagnetBlock b{};
   b.centre = {m.edge_x - 0.5 * m.block_width, -m.depth - 0.5 * m.block_height};

@@ -18,6 +18,9 @@ struct NipGeometry {
   int imaging_roller_boundary = -1;  ///< index of the imaging roller among the boundaries
 };
 
+/// The nip geometry of the configuration: window, radii, gap; the imaging roller is boundary 0.
+NipGeometry nip_geometry(const Config& c);
+
 /// The magnet block of the "knife" model: radially magnetized towards the nip, its cut-off edge at
 /// x = edge_x, its outer face `depth` below the roller surface.
 kernels::magnetic::MagnetBlock knife_block(const MagnetConfig& m);

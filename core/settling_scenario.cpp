@@ -109,8 +109,7 @@ Scenario build_settling_scenario(const Config& c) {
       break;
     }
   }
-  setup.fields = make_field_setup(
-      c, {-half, half, rc.imaging_radius, rc.gap, rc.drum_radius, 0 /* imaging roller: boundary 0 */});
+  setup.fields = make_field_setup(c, nip_geometry(c));  // the imaging roller is boundary 0
   return s;
 }
 
