@@ -7,7 +7,9 @@
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
+#include "core/config_toml.hpp"
 #include "core/hex2d.hpp"
+#include "core/toner_layer.hpp"
 
 namespace tonerdem::cli {
 namespace {
@@ -37,6 +39,30 @@ void run_hex2d(const Hex2dOptions& o) {
                static_cast<unsigned long long>(sim.rebuild_count() - rebuilds0), o.variant.c_str());
 }
 
+struct LayerOptions {
+  std::string physics = "full", config;
+  long n = 10000, steps = 1000, warmup = 100;
+  int threads = 1;
+};
+
+void run_toner_layer(const LayerOptions& o) {
+  if (o.steps < 1 || o.warmup < 0 || o.threads < 1) throw InputError("steps >= 1, warmup >= 0, threads >= 1");
+  omp_set_num_threads(o.threads);
+  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
+                                    : load_config_file(o.config);
+  Scenario sc = build_toner_layer(c, o.n, o.physics == "full");
+  Simulation sim(std::move(sc.particles), std::move(sc.setup));
+  sim.run(static_cast<std::uint64_t>(o.warmup));
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(static_cast<std::uint64_t>(o.steps));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::size_t n = sim.particles().body_count();
+  std::printf("toner-layer N=%zu physics=%s threads=%d steps=%ld particle_steps_per_s=%.6g contacts_per_particle=%.4g\n",
+              n, o.physics.c_str(), o.threads, o.steps,
+              static_cast<double>(n) * static_cast<double>(o.steps) / wall,
+              2.0 * static_cast<double>(sim.contacts().touching_pairs()) / static_cast<double>(n));
+}
+
 }  // namespace
 
 void register_bench(CLI::App& app) {
@@ -51,6 +77,16 @@ void register_bench(CLI::App& app) {
   hex->add_option("--threads", o->threads, "OpenMP threads");
   hex->add_option("--seed", o->seed, "seed of the initial state");
   hex->callback([o] { run_hex2d(*o); });
+
+  auto lo = std::make_shared<LayerOptions>();
+  CLI::App* layer = bench->add_subcommand("toner-layer", "Dense toner layer: full field physics or contacts alone");
+  layer->add_option("--physics", lo->physics, "full | contacts")->check(CLI::IsMember({"full", "contacts"}));
+  layer->add_option("--n", lo->n, "target particle count (20 rows)");
+  layer->add_option("--steps", lo->steps, "timed steps");
+  layer->add_option("--warmup", lo->warmup, "untimed warm-up steps");
+  layer->add_option("--threads", lo->threads, "OpenMP threads");
+  layer->add_option("--config", lo->config, "TOML configuration for toner and field parameters");
+  layer->callback([lo] { run_toner_layer(*lo); });
 }
 
 }  // namespace tonerdem::cli

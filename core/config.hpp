@@ -94,8 +94,8 @@ struct MagnetizationConfig {
   double susceptibility = 0.4;       ///< initial chi = dM/dH [-]
   double saturation = 6.12e4;        ///< M_s [A/m]: 40 wt% magnetite in 1700 kg/m^3 toner
   bool dipole_interactions = true;   ///< the particles' fields on each other (eq. 5.20, 5.23-5.24)
-  double dipole_cutoff = 40e-6;      ///< r_c of the truncated dipole sums [m]
-  std::int64_t dipole_interval = 10; ///< steps between dipole-sum updates (lagged in between)
+  double dipole_cutoff = 64e-6;      ///< r_c of the dipole sums [m]: 8 spacings, <= 1% RMS force error
+  std::int64_t dipole_interval = 50; ///< steps between updates of the moments and dipole sums
 
   bool operator==(const MagnetizationConfig&) const = default;
 };

@@ -206,7 +206,7 @@ constexpr auto magnetization_fields = std::to_array<Field<Mz>>({
      "fields of the magnetized particles on each other (truncated dipole sums)"},
     {"dipole_cutoff", &Mz::dipole_cutoff, positive, "m", "cut-off r_c of the dipole sums"},
     {"dipole_interval", &Mz::dipole_interval, at_least_one, "",
-     "steps between dipole-sum updates (the moments' fields are lagged in between)"},
+     "steps between updates of the moments and the dipole sums (held in between)"},
 });
 constexpr auto electric_fields = std::to_array<Field<Ele>>({
     {"enabled", &Ele::enabled, finite, "", "electric forces and the charge model"},

@@ -25,23 +25,27 @@ void FieldPhysics::add_loads(ParticleStore& p, const ContactStore& contacts,
 void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step) {
   const std::size_t n = p.body_count();
   const mag::FieldMap& field = *setup_.magnet;
-  // Moments from the magnet's field plus the lagged field of the other particles; force of the
-  // magnet on them (eq. 5.19, 5.21).
+  // The moments m = M(|B|) V B/|B|, B = B_m + B_a (the others' field of the last update), and the
+  // dipole field and force of the others (eq. 5.23-5.24) are refreshed every dipole_interval
+  // steps and held in between: they change with the particles' motion relative to the field's
+  // length scales (docs/physics-dipoles.md). The magnet's force (eq. 5.19, 5.21) uses the current
+  // gradient every step.
+  const bool refresh = step % setup_.dipole_interval == 0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const mag::FieldSample s = field.sample(p.x[i], p.y[i]);
-    const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
-    const mag::Vec2 m = mag::magnetic_moment(setup_.magnetization, b, p.volume[i]);
-    p.mag_x[i] = m.x;
-    p.mag_y[i] = m.y;
-    const std::array<double, 2> f = mag::magnet_force(m, s.grad);
+    if (refresh) {
+      const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
+      const mag::Vec2 m = mag::magnetic_moment(setup_.magnetization, b, p.volume[i]);
+      p.mag_x[i] = m.x;
+      p.mag_y[i] = m.y;
+    }
+    const std::array<double, 2> f = mag::magnet_force({p.mag_x[i], p.mag_y[i]}, s.grad);
     p.fx[i] += f[0];
     p.fy[i] += f[1];
   }
   if (!setup_.dipoles) return;
-  // Dipole field and force of the others (eq. 5.23-5.24), refreshed every dipole_interval steps
-  // and held in between (docs/physics-dipoles.md).
-  if (step % setup_.dipole_interval == 0)
+  if (refresh)
     dipole_sum_.compute(n, p.body_id.data(), p.x.data(), p.y.data(), p.mag_x.data(), p.mag_y.data(),
                         box, setup_.dipole_cutoff, p.dipole_bx.data(), p.dipole_by.data(),
                         p.dipole_fx.data(), p.dipole_fy.data());
