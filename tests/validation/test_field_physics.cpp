@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/field_setup.hpp"
 #include "core/simulation.hpp"
 #include "kernels/magnetic/field_map.hpp"
 #include "support/systems.hpp"
@@ -104,4 +105,54 @@ TEST_CASE("dipole interactions conserve linear momentum", "[fields]") {
   CHECK(fmax > 1e-12);
   CHECK(std::fabs(m1.px - m0.px) < 1e-12 * m0.scale_p);
   CHECK(std::fabs(m1.py - m0.py) < 1e-12 * m0.scale_p);
+}
+
+TEST_CASE("a toner particle moving through the magnet's field conserves E = KE + U(|B|)",
+          "[fields]") {
+  // With m = M(|B|) V B/|B| the force (m . grad) B = M V grad|B| is conservative with
+  // U = -V int_0^|B| M(b/mu0) db (curl B = 0): the potential of the magnetization curve.
+  namespace mag = kernels::magnetic;
+  Config c;
+  c.magnet.edge_x = 0.0;
+  FieldSetup f;
+  const NipGeometry g{-6e-4, 6e-4, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius, 0};
+  f.magnet = make_field_setup(c, g)->magnet;
+  f.magnetization = {mag::MagnetizationLaw::langevin, 0.4, 6.12e4};
+  f.dipole_interval = 1;
+  SimulationSetup s;
+  ContactConfig cc;
+  s.laws.set(toner, toner, cc, 1e-13, 1e-13, "toner-toner");
+  s.dt = 2e-9;
+  s.skin = 1e-6;
+  s.fields = f;
+  ParticleStore p;
+  p.add_body(ClusterTemplate::single(), r, rho, toner, -3e-4, 150e-6, 0.0);
+  p.vx[0] = 2.0;  // crosses the knife's edge in ~0.3 ms, pulled down towards the magnet
+  p.vy[0] = 0.3;
+  const double volume = p.volume[0], mass = p.mass[0];
+  Simulation sim(std::move(p), std::move(s));
+  const auto potential = [&](double x, double y) {
+    const double b = std::hypot(f.magnet->sample(x, y).b.x, f.magnet->sample(x, y).b.y);
+    double u = 0.0;  // Simpson's rule, 200 intervals
+    for (int k = 0; k <= 200; ++k) {
+      const double w = (k == 0 || k == 200) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      u += w * mag::magnetization(f.magnetization, b * k / 200.0 / mag::kMu0);
+    }
+    return -volume * u * b / 600.0;
+  };
+  const auto energy = [&] {
+    const ParticleStore& q = sim.particles();
+    return 0.5 * mass * (q.vx[0] * q.vx[0] + q.vy[0] * q.vy[0]) + potential(q.x[0], q.y[0]);
+  };
+  const double e0 = energy(), u0 = potential(sim.particles().x[0], sim.particles().y[0]);
+  double worst = 0.0, du = 0.0;
+  for (int k = 0; k < 150; ++k) {
+    sim.run(1000);
+    if (sim.particles().y[0] < 2 * r || std::fabs(sim.particles().x[0]) > 5.5e-4) break;
+    worst = std::fmax(worst, std::fabs(energy() - e0));
+    du = std::fmax(du, std::fabs(potential(sim.particles().x[0], sim.particles().y[0]) - u0));
+  }
+  INFO("potential energy change " << du << " J, worst energy error " << worst << " J");
+  CHECK(du > 0.1 * std::fabs(u0));  // the field did work on the particle
+  CHECK(worst < 1e-4 * du);
 }
