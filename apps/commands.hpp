@@ -10,5 +10,6 @@ void register_run(CLI::App& app);
 void register_collide(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_forces(CLI::App& app);
+void register_print(CLI::App& app);
 
 }  // namespace tonerdem::cli

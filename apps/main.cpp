@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tonerdem::cli::register_collide(app);
   tonerdem::cli::register_bench(app);
   tonerdem::cli::register_forces(app);
+  tonerdem::cli::register_print(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

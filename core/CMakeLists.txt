@@ -6,4 +6,5 @@ target_link_libraries(tonerdem_core
   PUBLIC tonerdem_kernels Eigen3::Eigen TBB::tbb tomlplusplus::tomlplusplus
          ${HDF5_C_LIBRARIES}
   PRIVATE tonerdem_warnings)
+target_link_libraries(tonerdem_core PUBLIC PNG::PNG)
 target_include_directories(tonerdem_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})

@@ -33,32 +33,31 @@ struct ContactConfig {
 enum class ClusterShape { single, dimer, trimer };
 
 struct TonerConfig {
-  std::int64_t count = 600;           ///< number of toner particles (clusters) [-]
+  std::int64_t count = 40;            ///< number of toner particles (clusters) [-]
   double radius_mean = 4.0e-6;        ///< sphere radius, mean [m]
   double radius_spread = 0.1;         ///< relative half-width of the uniform radius distribution [-]
   double density = 1700.0;            ///< [kg/m^3]
   ClusterShape cluster = ClusterShape::dimer;
   double centre_distance_ratio = 0.8; ///< l / (2 r): centre distance of clustered spheres [-]
-  double fill_height = 150e-6;        ///< initial layer is placed up to this height above the roller [m]
+  double fill_height = 28e-6;         ///< initial layer is placed up to this height above the roller [m]
 
   bool operator==(const TonerConfig&) const = default;
 };
 
 struct RollersConfig {
   double imaging_radius = 10e-3;           ///< imaging roller (lower, grounded) radius [m]
-  double imaging_surface_speed = 0.2;      ///< imaging roller surface speed [m/s] (+: moves +x at the nip)
+  double imaging_surface_speed = 0.3;      ///< imaging roller surface speed [m/s] (+: moves +x at the nip)
   double drum_radius = 15e-3;              ///< DI-drum (upper) radius [m]
-  double drum_surface_speed = 0.2;         ///< DI-drum surface speed [m/s] (+: moves +x at the nip)
-  double gap = 200e-6;                     ///< closest distance between the roller surfaces [m]
+  double drum_surface_speed = 0.3;         ///< DI-drum surface speed [m/s] (+: moves +x at the nip)
+  double gap = 30e-6;                      ///< closest distance between the roller surfaces [m]
 
   bool operator==(const RollersConfig&) const = default;
 };
 
 struct DomainConfig {
-  double width = 1.2e-3;                         ///< x extent of the window around the nip [m]
-  /// body acceleration [m/s^2]; the demo default (500 g) stands in for the magnet's pull on toner,
-  /// which is 100-1000 times its weight; Earth's -9.81 alone barely moves toner in 1 ms
-  std::array<double, 2> gravity = {0.0, -5000.0};
+  double width = 0.6e-3;                         ///< x extent of the window around the nip [m]
+  /// body acceleration [m/s^2] (Earth's gravity; the magnet's pull on toner is ~200 times larger)
+  std::array<double, 2> gravity = {0.0, -9.81};
 
   bool operator==(const DomainConfig&) const = default;
 };
@@ -107,7 +106,7 @@ struct ElectricConfig {
   double layer_permittivity = 5.0;     ///< eps_r of the layer [-]
   double footprint = 3.4641016151377544;  ///< alpha = 2 sqrt(3): area per particle alpha R^2 [-]
   double bulk_force_factor = 0.5;      ///< 0.5: pressure sigma E / 2 (physics); 1: eq. 6.10 as printed
-  double range = 4e-6;                 ///< gap to the drum within which a particle couples to it [m]
+  double range = 8e-6;                 ///< gap to the drum within which a particle couples to it [m]
   double c_id = 0.8e-15;               ///< capacitance to the drum within the range [F]
   double c_ul = 1.2e-15;               ///< capacitance to the drum when touching it [F]
   double r_tt = 1e8;                   ///< toner-toner contact resistance [ohm]
@@ -116,6 +115,22 @@ struct ElectricConfig {
   std::int64_t path_interval = 10;     ///< steps between conducting-path searches
 
   bool operator==(const ElectricConfig&) const = default;
+};
+
+/// A line print (`tonerdem print`, `tonerdem ensemble`; docs/PHYSICS.md §9).
+struct PrintConfig {
+  double resolution_dpi = 600.0;   ///< pixel pitch 25.4 mm / dpi (42.3 um at 600 dpi)
+  std::int64_t line_pixels = 4;    ///< line length in pixels along the drum
+  double line_start = 0.3e-3;      ///< time the track switches on [s] (the nip fills before)
+  double tail = 0.1e-3;            ///< simulated time after the line's end has passed the recorder [s]
+  double inflow_thickness = 29e-6; ///< toner layer on the DI-drum entering the window [m]
+  double inflow_packing = 0.5;     ///< area fraction of that layer [-]
+  double record_x = 0.25e-3;       ///< recording line downstream of the nip, x in the window [m]
+  double on_drum_gap = 0.5e-6;     ///< a particle is on the drum when its gap is below this [m]
+  double coverage_bin = 2e-6;      ///< bin width of the coverage curves [m]
+  std::int64_t members = 50;       ///< ensemble size (independent random inflows)
+
+  bool operator==(const PrintConfig&) const = default;
 };
 
 struct OutputConfig {
@@ -136,6 +151,7 @@ struct Config {
   MagnetConfig magnet;
   MagnetizationConfig magnetization;
   ElectricConfig electric;
+  PrintConfig print;
   OutputConfig output;
 
   bool operator==(const Config&) const = default;

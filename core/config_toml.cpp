@@ -131,6 +131,7 @@ using Out = OutputConfig;
 using Mag = MagnetConfig;
 using Mz = MagnetizationConfig;
 using Ele = ElectricConfig;
+using Pri = PrintConfig;
 constexpr auto simulation_fields = std::to_array<Field<Sim>>({
     {"dt", &Sim::dt, positive, "s", "time step; refused above the integrator's stability limit"},
     {"duration", &Sim::duration, positive, "s", "simulated time", ">= simulation.dt"},
@@ -224,6 +225,20 @@ constexpr auto electric_fields = std::to_array<Field<Ele>>({
     {"r_ul", &Ele::r_ul, positive, "ohm", "leakage resistance through the layer when touching"},
     {"path_interval", &Ele::path_interval, at_least_one, "", "steps between conducting-path searches"},
 });
+constexpr auto print_fields = std::to_array<Field<Pri>>({
+    {"resolution_dpi", &Pri::resolution_dpi, positive, "1/inch", "print resolution (pixel pitch 25.4 mm / dpi)"},
+    {"line_pixels", &Pri::line_pixels, at_least_one, "", "line length in pixels along the drum"},
+    {"line_start", &Pri::line_start, non_negative, "s", "time the track switches on (the nip fills before)"},
+    {"tail", &Pri::tail, non_negative, "s", "time simulated after the line's end passed the recorder"},
+    {"inflow_thickness", &Pri::inflow_thickness, positive, "m", "toner layer on the DI-drum entering the window",
+     "< rollers.gap"},
+    {"inflow_packing", &Pri::inflow_packing, open_unit, "", "area fraction of the inflow layer"},
+    {"record_x", &Pri::record_x, finite, "m", "x of the coverage recorder downstream of the nip",
+     "inside the window, > 0"},
+    {"on_drum_gap", &Pri::on_drum_gap, positive, "m", "gap below which a particle counts as on the drum"},
+    {"coverage_bin", &Pri::coverage_bin, positive, "m", "bin width of the coverage curves"},
+    {"members", &Pri::members, at_least_one, "", "ensemble size (independent random inflows)"},
+});
 constexpr auto output_fields = std::to_array<Field<Out>>({
     {"timeseries_interval", &Out::timeseries_interval, positive, "s",
      "simulated time between time-series rows", ">= simulation.dt"},
@@ -262,6 +277,7 @@ void for_each_table(Fn&& fn) {
   fn(Table<Mz>{"magnetization", &Config::magnetization, magnetization_fields,
                "magnetization of the toner and dipole interactions"});
   fn(Table<Ele>{"electric", &Config::electric, electric_fields, "electric forces and charge model"});
+  fn(Table<Pri>{"print", &Config::print, print_fields, "a line print and its ensemble"});
   fn(Table<Out>{"output", &Config::output, output_fields, "what a run writes"});
 }
 
@@ -477,6 +493,11 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
           "magnet.block_height",
           cat("depth + block_height must be < rollers.imaging_radius = ", num(cfg.rollers.imaging_radius),
               " m (the magnet sits inside the roller), got ", num(mag.depth + mag.block_height), " m"));
+  const PrintConfig& pr = cfg.print;
+  require(pr.inflow_thickness < cfg.rollers.gap, "print.inflow_thickness",
+          cat("must be < rollers.gap = ", num(cfg.rollers.gap), " m, got ", num(pr.inflow_thickness), " m"));
+  require(pr.record_x > 0.0 && pr.record_x < 0.5 * cfg.domain.width, "print.record_x",
+          cat("must be in (0, domain.width / 2 = ", num(0.5 * cfg.domain.width), ") m, got ", num(pr.record_x), " m"));
   const TonerConfig& toner = cfg.toner;
   require(toner.cluster == ClusterShape::single || open_unit.contains(toner.centre_distance_ratio),
           "toner.centre_distance_ratio",

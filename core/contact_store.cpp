@@ -27,6 +27,20 @@ void ContactStore::resize_spheres(std::size_t n_spheres) {
   boundary_overlap_.resize(n_spheres, 0.0);
 }
 
+void ContactStore::append_spheres(std::size_t n_spheres) {
+  const std::size_t n_old = boundary_overlap_.size();
+  std::vector<double> eta(n_spheres * n_boundaries_, 0.0);
+  std::vector<std::uint8_t> touching(n_spheres * n_boundaries_, 0);
+  for (int w = 0; w < n_boundaries_; ++w)
+    for (std::size_t i = 0; i < n_old; ++i) {
+      eta[w * n_spheres + i] = boundary_eta_[w * n_old + i];
+      touching[w * n_spheres + i] = boundary_touching_[w * n_old + i];
+    }
+  boundary_eta_.swap(eta);
+  boundary_touching_.swap(touching);
+  boundary_overlap_.resize(n_spheres, 0.0);
+}
+
 void ContactStore::remap_spheres(const std::vector<std::uint32_t>& old_of_new) {
   const std::size_t n_old = boundary_overlap_.size(), n_new = old_of_new.size();
   std::vector<double> eta(n_new * n_boundaries_);

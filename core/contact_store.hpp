@@ -18,6 +18,8 @@ class ContactStore {
   /// Carries boundary history to a new sphere order: new sphere i was old sphere old_of_new[i].
   void remap_spheres(const std::vector<std::uint32_t>& old_of_new);
   void resize_spheres(std::size_t n_spheres);
+  /// Grows the boundary history to n_spheres, the new spheres (appended) without history.
+  void append_spheres(std::size_t n_spheres);
 
   kernels::PairState pair_state();
   kernels::BoundaryState boundary_state();

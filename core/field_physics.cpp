@@ -1,5 +1,7 @@
 #include "core/field_physics.hpp"
 
+#include "core/geometry.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <limits>
@@ -17,9 +19,9 @@ FieldPhysics::FieldPhysics(FieldSetup setup) : setup_(std::move(setup)) {
 }
 
 void FieldPhysics::add_loads(ParticleStore& p, const ContactStore& contacts,
-                             const kernels::PeriodicBox& box, double dt, std::uint64_t step) {
+                             const kernels::PeriodicBox& box, double t, double dt, std::uint64_t step) {
   if (setup_.magnet) add_magnetic(p, box, step);
-  if (setup_.electric) add_electric(p, contacts, box, dt, step);
+  if (setup_.electric) add_electric(p, contacts, box, t, dt, step);
 }
 
 void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step) {
@@ -84,7 +86,8 @@ void FieldPhysics::update_paths(ParticleStore& p, const ContactStore& contacts,
 }
 
 void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
-                                const kernels::PeriodicBox& box, double dt, std::uint64_t step) {
+                                const kernels::PeriodicBox& box, double t, double dt,
+                                std::uint64_t step) {
   const ElectricConfig& e = setup_.electric_params;
   const std::size_t n = p.body_count();
   if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts, box);
@@ -96,8 +99,8 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
     double best = inf;
     std::uint32_t near = p.first_sphere[i];
     for (std::uint32_t s = p.first_sphere[i]; s < p.first_sphere[i] + p.sphere_count[i]; ++s) {
-      const double dx = p.sx[s] - setup_.drum_cx, dy = p.sy[s] - setup_.drum_cy;
-      const double g = std::sqrt(dx * dx + dy * dy) - setup_.drum_radius - p.radius[s];
+      const double g = gap_to_cylinder(p.sx[s], p.sy[s], p.radius[s], setup_.drum_cx,
+                                       setup_.drum_cy, setup_.drum_radius);
       if (g < best) {
         best = g;
         near = s;
@@ -122,7 +125,7 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
     leak_[i] = touching && exposed ? e.r_ul : inf;
   }
   kernels::update_charges(n, p.path_resistance.data(), capacitance_.data(), leak_.data(),
-                          e.drum_voltage, dt, p.charge.data(), delta_v_.data());
+                          drum_voltage(t), dt, p.charge.data(), delta_v_.data());
   // Force towards the drum: bulk form on touching particles, sphere-plane form within range.
   const double eps_layer = e.layer_permittivity * kernels::kEpsilon0;
   const double d_equiv = e.layer_thickness / e.layer_permittivity;  // air-equivalent layer

@@ -9,6 +9,7 @@
 // Per-body state (charge, moment, the lagged dipole field and force, path resistance) lives in
 // ParticleStore columns so it follows the bodies through reordering and removal.
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "core/config.hpp"
@@ -31,6 +32,10 @@ struct FieldSetup {
   bool electric = false;
   ElectricConfig electric_params;
   double drum_cx = 0.0, drum_cy = 0.0, drum_radius = 0.0;
+  /// Print schedule: the track is at electric_params.drum_voltage for t in [track_on, track_off)
+  /// and at 0 V otherwise (default: always on).
+  double track_on = -std::numeric_limits<double>::infinity();
+  double track_off = std::numeric_limits<double>::infinity();
   int imaging_roller_boundary = -1;  ///< boundary index of the grounded roller in the ContactStore
 };
 
@@ -38,17 +43,23 @@ class FieldPhysics {
  public:
   explicit FieldPhysics(FieldSetup setup);
 
-  /// Adds the field forces to the body loads. `dt` advances the charges (0: evaluation only);
-  /// `step` schedules the dipole and path updates.
+  /// Adds the field forces to the body loads at time t. `dt` advances the charges (0: evaluation
+  /// only); `step` schedules the dipole and path updates.
   void add_loads(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box,
-                 double dt, std::uint64_t step);
+                 double t, double dt, std::uint64_t step);
 
   const FieldSetup& setup() const { return setup_; }
+  /// Track voltage at time t (the print schedule).
+  double drum_voltage(double t) const {
+    return t >= setup_.track_on && t < setup_.track_off ? setup_.electric_params.drum_voltage : 0.0;
+  }
+  /// Surface gap of each body's sphere nearest the drum, from the last evaluation (electric on).
+  const std::vector<double>& drum_gap() const { return gap_; }
 
  private:
   void add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step);
   void add_electric(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box,
-                    double dt, std::uint64_t step);
+                    double t, double dt, std::uint64_t step);
   void update_paths(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box);
 
   FieldSetup setup_;

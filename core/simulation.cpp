@@ -25,7 +25,7 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   contacts_.resize_spheres(p_.sphere_total());
   sync_spheres();
   rebuild();
-  compute_loads(0.0);  // a(0); no history increment for the initial evaluation
+  compute_loads(0.0, 0.0);  // a(0); no history increment for the initial evaluation
 }
 
 void Simulation::step() {
@@ -37,13 +37,19 @@ void Simulation::step() {
   // Loads at the new positions (Verlet, t_{n+1}) or at the current state (Newmark, t_n).
   const double t_loads = verlet ? time() + setup_.dt : time();
   for (kernels::Roller& r : rollers_) r.angle = r.omega * t_loads;
-  compute_loads(setup_.dt);
+  compute_loads(t_loads, setup_.dt);
   b = p_.bodies();
   if (verlet)
     kernels::verlet_kick(b, setup_.dt);
   else
     kernels::newmark_advance(b, setup_.dt, setup_.box);
   ++step_;
+}
+
+void Simulation::after_insertion() {
+  contacts_.append_spheres(p_.sphere_total());
+  sync_spheres();
+  rebuild();
 }
 
 void Simulation::sync_spheres() { kernels::sync_spheres(p_.bodies(), p_.kinematics()); }
@@ -92,7 +98,7 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
-void Simulation::compute_loads(double history_dt) {
+void Simulation::compute_loads(double t_loads, double history_dt) {
   const kernels::SphereView s = p_.spheres();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
@@ -104,7 +110,7 @@ void Simulation::compute_loads(double history_dt) {
                                  rollers_.data(), static_cast<int>(rollers_.size()), laws,
                                  history_dt, contacts_.boundary_state(), f);
   kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
-  if (fields_) fields_->add_loads(p_, contacts_, setup_.box, history_dt, step_);
+  if (fields_) fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -56,6 +56,14 @@ class Simulation {
   Simulation(ParticleStore particles, SimulationSetup setup);
 
   void step();
+  /// Inserts bodies between steps (inflow): `add(store)` appends bodies to the store; the new
+  /// bodies start without contact history and feel loads from the next step on.
+  template <class Add>
+  void insert(Add&& add) {
+    add(p_);
+    after_insertion();
+  }
+
   /// Changes the body acceleration from the next step on (a tilting table, a field switched on).
   void set_body_acceleration(double gx, double gy) {
     setup_.gx = gx;
@@ -71,14 +79,16 @@ class Simulation {
   const ParticleStore& particles() const { return p_; }
   const ContactStore& contacts() const { return contacts_; }
   const SimulationSetup& setup() const { return setup_; }
+  const FieldPhysics* fields() const { return fields_ ? &*fields_ : nullptr; }
   Diagnostics diagnostics() const;
 
  private:
   void sync_spheres();
+  void after_insertion();
   bool needs_rebuild() const;
   void rebuild();
   void remove_outflow();
-  void compute_loads(double history_dt);
+  void compute_loads(double t_loads, double history_dt);
 
   ParticleStore p_;
   SimulationSetup setup_;

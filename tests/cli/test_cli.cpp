@@ -86,7 +86,7 @@ TEST_CASE("tonerdem run writes the HDF5 result with provenance, time series, sna
           "[cli]") {
   TempDir d;
   const std::string cfg = d.file("short.toml",
-                                 "[simulation]\nduration = 2e-6\n[toner]\ncount = 60\n"
+                                 "[simulation]\nduration = 2e-6\n[toner]\ncount = 30\n"
                                  "[output]\nsnapshot_interval = 1e-6\ntimeseries_interval = 1e-7\n");
   const std::string out = d.file("run.h5");
   const Result r = cli("run --quiet --threads 2 --config " + cfg + " --output " + out);
@@ -95,9 +95,9 @@ TEST_CASE("tonerdem run writes the HDF5 result with provenance, time series, sna
   const tonerdem::io::Hdf5File f = tonerdem::io::Hdf5File::open_read(out);
   CHECK(f.get_attribute_int64("/provenance", "threads") == 2);
   CHECK(!f.get_attribute_string("/provenance", "git_hash").empty());
-  CHECK(tonerdem::load_config(f.get_attribute_string("/config", "toml"), "file").toner.count == 60);
+  CHECK(tonerdem::load_config(f.get_attribute_string("/config", "toml"), "file").toner.count == 30);
   CHECK(f.read_doubles("/timeseries/time").size() == 21);  // t = 0 and every 1e-7 s
-  CHECK(f.dims("/snapshots/000002/position") == std::vector<std::uint64_t>{120, 3});  // dimers
+  CHECK(f.dims("/snapshots/000002/position") == std::vector<std::uint64_t>{60, 3});  // dimers
   std::ifstream xmf(d.path / "run.xmf");
   const std::string x((std::istreambuf_iterator<char>(xmf)), std::istreambuf_iterator<char>());
   CHECK(x.find("run.h5:/snapshots/000002/position") != std::string::npos);

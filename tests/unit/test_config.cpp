@@ -35,7 +35,7 @@ TEST_CASE("the default config text loads to Config{} exactly", "[config]") {
   require_same(load(""), Config{});
 }
 
-TEST_CASE("the default config text comments every one of the 78 keys", "[config]") {
+TEST_CASE("the default config text comments every one of the 88 keys", "[config]") {
   std::istringstream text(tonerdem::default_config_toml());
   std::string line;
   std::string previous;
@@ -49,7 +49,7 @@ TEST_CASE("the default config text comments every one of the 78 keys", "[config]
     }
     previous = line;
   }
-  REQUIRE(keys == 78);
+  REQUIRE(keys == 88);
 }
 
 TEST_CASE("a file overrides only the keys it gives; integers are accepted for floats", "[config]") {
@@ -155,7 +155,7 @@ TEST_CASE("each class of bad input is an InputError naming the key", "[config]")
        "in (0, 1]"},
       {"[toner]\nfill_height = 8e-6\n", "toner.fill_height", "largest sphere diameter"},
       {"[toner]\nfill_height = 1.0\n", "toner.fill_height", "< rollers.gap"},
-      {"[rollers]\ngap = 1e-4\n", "toner.fill_height", "< rollers.gap"},
+      {"[rollers]\ngap = 1e-5\n[print]\ninflow_thickness = 5e-6\n", "toner.fill_height", "< rollers.gap"},
       {"[output]\nsnapshot_interval = 1e-12\n", "output.snapshot_interval", ">= simulation.dt"},
       {"[output]\ntimeseries_interval = 1e-12\n", "output.timeseries_interval", ">= simulation.dt"},
       {"[toner\ncount = 1\n", "TOML syntax error at line 1", "column"},

@@ -115,7 +115,7 @@ TEST_CASE("a toner particle moving through the magnet's field conserves E = KE +
   Config c;
   c.magnet.edge_x = 0.0;
   FieldSetup f;
-  const NipGeometry g{-6e-4, 6e-4, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius, 0};
+  const NipGeometry g{-3e-4, 3e-4, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius, 0};
   f.magnet = make_field_setup(c, g)->magnet;
   f.magnetization = {mag::MagnetizationLaw::langevin, 0.4, 6.12e4};
   f.dipole_interval = 1;
@@ -126,9 +126,9 @@ TEST_CASE("a toner particle moving through the magnet's field conserves E = KE +
   s.skin = 1e-6;
   s.fields = f;
   ParticleStore p;
-  p.add_body(ClusterTemplate::single(), r, rho, toner, -3e-4, 150e-6, 0.0);
-  p.vx[0] = 2.0;  // crosses the knife's edge in ~0.3 ms, pulled down towards the magnet
-  p.vy[0] = 0.3;
+  p.add_body(ClusterTemplate::single(), r, rho, toner, -2.5e-4, 26e-6, 0.0);
+  p.vx[0] = 2.0;  // crosses the knife's edge in ~0.1 ms, pulled down towards the magnet
+  p.vy[0] = 0.05;
   const double volume = p.volume[0], mass = p.mass[0];
   Simulation sim(std::move(p), std::move(s));
   const auto potential = [&](double x, double y) {
@@ -148,7 +148,7 @@ TEST_CASE("a toner particle moving through the magnet's field conserves E = KE +
   double worst = 0.0, du = 0.0;
   for (int k = 0; k < 150; ++k) {
     sim.run(1000);
-    if (sim.particles().y[0] < 2 * r || std::fabs(sim.particles().x[0]) > 5.5e-4) break;
+    if (sim.particles().y[0] < 2 * r || std::fabs(sim.particles().x[0]) > 2.9e-4) break;
     worst = std::fmax(worst, std::fabs(energy() - e0));
     du = std::fmax(du, std::fabs(potential(sim.particles().x[0], sim.particles().y[0]) - u0));
   }

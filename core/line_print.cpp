@@ -1,0 +1,40 @@
+#include "core/line_print.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/simulation.hpp"
+
+namespace tonerdem {
+
+LinePrintResult run_line_print(const Config& c, std::uint64_t member,
+                               const std::function<void(double)>& progress) {
+  const PrintPlan plan = plan_print(c);
+  DrumInflow inflow(c, member);
+  Scenario sc = build_print_scenario(c, plan, inflow);
+  Simulation sim(std::move(sc.particles), std::move(sc.setup));
+  CoverageRecorder recorder(c, plan);
+  recorder.observe(sim.particles(), sim.time());
+
+  LinePrintResult r;
+  const auto steps = static_cast<std::uint64_t>(std::ceil(plan.duration / c.simulation.dt));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 1; k <= steps; ++k) {
+    sim.step();
+    while (inflow.slabs_added() < inflow.slabs_due(sim.time()))
+      sim.insert([&](ParticleStore& p) { inflow.add_slab(p); });
+    recorder.observe(sim.particles(), sim.time());
+    r.particle_steps += static_cast<double>(sim.particles().body_count());
+    if (progress && k % 20000 == 0) progress(static_cast<double>(k) / static_cast<double>(steps));
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.steps = steps;
+  r.bodies_end = sim.particles().body_count();
+  r.footprints = recorder.footprints().size();
+  r.inflow_particles = inflow.particles_added();
+  r.coverage = analysis::coverage_from_intervals(recorder.footprints(), plan.curve_x0,
+                                                 c.print.coverage_bin, plan.curve_bins);
+  return r;
+}
+
+}  // namespace tonerdem
