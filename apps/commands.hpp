@@ -11,5 +11,6 @@ void register_collide(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_forces(CLI::App& app);
 void register_print(CLI::App& app);
+void register_ensemble(CLI::App& app);
 
 }  // namespace tonerdem::cli

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace tonerdem::cli {
 
@@ -25,6 +26,15 @@ class JsonObject {
       quoted += c;
     }
     return raw(key, quoted + "\"");
+  }
+  JsonObject& add(const std::string& key, const std::vector<double>& v) {
+    std::string list = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, std::isfinite(v[i]) ? "%.17g" : "null", v[i]);
+      list += (i ? ", " : "") + std::string(buf);
+    }
+    return raw(key, list + "]");
   }
   std::string str() const { return "{" + body_ + "}"; }
 

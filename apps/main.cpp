@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tonerdem::cli::register_bench(app);
   tonerdem::cli::register_forces(app);
   tonerdem::cli::register_print(app);
+  tonerdem::cli::register_ensemble(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
