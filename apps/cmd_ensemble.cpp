@@ -2,11 +2,15 @@
 // tonerdem analyze: the same analysis from an ensemble file.
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 #include "apps/commands.hpp"
 #include "apps/json.hpp"
 #include "core/config_toml.hpp"
 #include "core/ensemble.hpp"
+#include "core/figures.hpp"
+
+#include <filesystem>
 
 namespace tonerdem::cli {
 namespace {
@@ -17,6 +21,12 @@ struct EnsembleCliOptions {
   int workers = 1;
   bool json = false, quiet = false;
 };
+
+/// FILE.h5 -> FILE_coverage.png beside it.
+std::string coverage_png_path(const std::string& h5) {
+  std::filesystem::path p(h5);
+  return (p.parent_path() / (p.stem().string() + "_coverage.png")).string();
+}
 
 void report(const analysis::BootstrapResult& s, std::size_t members, bool json) {
   const analysis::LineFit& e = s.estimate;
@@ -49,11 +59,18 @@ void run(const EnsembleCliOptions& o) {
   eo.progress = !o.quiet && !o.json;
   const EnsembleResult r = run_ensemble(c, eo);
   write_ensemble_file(o.output, c, eo, r);
-  report(r.sharpness, r.members.size(), o.json);
+  if (!r.sharpness)
+    throw std::runtime_error("the members are saved in " + o.output +
+                             ", but their coverage could not be analysed: " + r.analysis_error);
+  std::vector<analysis::CoverageCurve> curves;
+  for (const LinePrintResult& m : r.members) curves.push_back(m.coverage);
+  const std::string png = coverage_png_path(o.output);
+  write_coverage_png(png, curves, r.average, r.sharpness->estimate);
+  report(*r.sharpness, r.members.size(), o.json);
   if (!o.json)
-    std::printf("%zu members in %.1f s (%.3g particle-steps/s, %d workers); results: %s\n",
+    std::printf("%zu members in %.1f s (%.3g particle-steps/s, %d workers); results: %s, picture: %s\n",
                 r.members.size(), r.wall_seconds, r.particle_steps / r.wall_seconds, o.workers,
-                o.output.c_str());
+                o.output.c_str(), png.c_str());
 }
 
 }  // namespace
@@ -77,7 +94,11 @@ void register_ensemble(CLI::App& app) {
   a->callback([file, json] {
     const std::vector<analysis::CoverageCurve> members = read_ensemble_members(*file);
     const Config stored = load_config(read_config_text(*file), *file);
-    report(analyse_members(members, stored.simulation.seed, 1000), members.size(), *json);
+    const analysis::BootstrapResult s = analyse_members(members, stored.simulation.seed, 1000);
+    const std::string png = coverage_png_path(*file);
+    write_coverage_png(png, members, analysis::average(members), s.estimate);
+    report(s, members.size(), *json);
+    if (!*json) std::printf("picture: %s\n", png.c_str());
   });
 }
 

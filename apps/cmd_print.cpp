@@ -7,13 +7,14 @@
 #include "apps/commands.hpp"
 #include "apps/json.hpp"
 #include "core/config_toml.hpp"
+#include "core/figures.hpp"
 #include "core/line_print.hpp"
 
 namespace tonerdem::cli {
 namespace {
 
 struct PrintOptions {
-  std::string config;
+  std::string config, snapshot;
   std::uint64_t member = 0;
   int threads = 1;
   bool json = false, quiet = false;
@@ -24,10 +25,18 @@ void run_print(const PrintOptions& o) {
                                     : load_config_file(o.config);
   omp_set_num_threads(o.threads);
   const PrintPlan plan = plan_print(c);
-  const auto progress = [&](double f) {
+  LinePrintHooks hooks;
+  hooks.progress = [&](double f) {
     if (!o.quiet) std::fprintf(stderr, "\r[print] %5.1f%%", 100.0 * f);
   };
-  const LinePrintResult r = run_line_print(c, o.member, progress);
+  if (!o.snapshot.empty()) {
+    hooks.snapshot_time = 0.5 * (plan.track_on + plan.track_off);  // in the middle of the line
+    hooks.snapshot = [&](const ParticleStore& p) {
+      write_nip_snapshot_png(o.snapshot, p, c, "The nip in the middle of the line print, member " +
+                                                   std::to_string(o.member));
+    };
+  }
+  const LinePrintResult r = run_line_print(c, o.member, hooks);
   if (!o.quiet) std::fprintf(stderr, "\n");
   double covered = 0.0;
   for (double v : r.coverage.value) covered += v;
@@ -56,6 +65,7 @@ void register_print(CLI::App& app) {
   c->add_option("--config", o->config, "TOML configuration (default: the embedded one)");
   c->add_option("--member", o->member, "ensemble member index (its own random inflow)");
   c->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  c->add_option("--snapshot", o->snapshot, "PNG of the nip, particles coloured by charge, mid-line");
   c->add_flag("--json", o->json, "print one JSON object");
   c->add_flag("--quiet", o->quiet, "no progress line");
   c->callback([o] { run_print(*o); });

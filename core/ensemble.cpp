@@ -56,7 +56,11 @@ EnsembleResult run_ensemble(const Config& c, const EnsembleOptions& o) {
     r.particle_steps += m.particle_steps;
   }
   r.average = analysis::average(curves);
-  r.sharpness = analyse_members(curves, c.simulation.seed, o.bootstrap_resamples);
+  try {
+    r.sharpness = analyse_members(curves, c.simulation.seed, o.bootstrap_resamples);
+  } catch (const InputError& e) {
+    r.analysis_error = e.what();
+  }
   return r;
 }
 
@@ -96,11 +100,16 @@ void write_ensemble_file(const std::string& path, const Config& c, const Ensembl
     f.set_attribute(g, "scale_m", e.curve.scale);
     f.set_attribute(g, "converged", static_cast<std::int64_t>(e.converged));
   };
-  edge("/fit/front", r.sharpness.estimate.front, r.sharpness.front_um);
-  edge("/fit/back", r.sharpness.estimate.back, r.sharpness.back_um);
-  f.set_attribute("/fit", "model", std::string(analysis::kDefaultModel == analysis::SigmoidModel::erf ? "erf" : "logistic"));
-  f.set_attribute("/fit", "bootstrap_resamples", static_cast<std::int64_t>(r.sharpness.resamples));
-  f.set_attribute("/fit", "bootstrap_failed", static_cast<std::int64_t>(r.sharpness.failed));
+  if (r.sharpness) {
+    const analysis::BootstrapResult& s = *r.sharpness;
+    edge("/fit/front", s.estimate.front, s.front_um);
+    edge("/fit/back", s.estimate.back, s.back_um);
+    f.set_attribute("/fit", "model", std::string(analysis::kDefaultModel == analysis::SigmoidModel::erf ? "erf" : "logistic"));
+    f.set_attribute("/fit", "bootstrap_resamples", static_cast<std::int64_t>(s.resamples));
+    f.set_attribute("/fit", "bootstrap_failed", static_cast<std::int64_t>(s.failed));
+  } else {
+    f.set_attribute("/fit", "error", r.analysis_error);
+  }
   f.commit();
 }
 

@@ -5,6 +5,7 @@
 // depend on the number of workers: every member is a deterministic function of (config, k), and the
 // aggregation runs in member order.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,15 @@ struct EnsembleOptions {
 struct EnsembleResult {
   std::vector<LinePrintResult> members;
   analysis::CoverageCurve average;
-  analysis::BootstrapResult sharpness;  ///< estimate (fit of the average) and 95% intervals
+  /// Estimate (fit of the average) and 95% intervals; empty when the fits failed (the reason in
+  /// analysis_error): the members' curves are kept either way.
+  std::optional<analysis::BootstrapResult> sharpness;
+  std::string analysis_error;
   double wall_seconds = 0.0, particle_steps = 0.0;
 };
 
+/// Runs the members and analyses them; a failing analysis (no line printed, too few members for a
+/// fit) leaves `sharpness` empty rather than throwing.
 EnsembleResult run_ensemble(const Config& c, const EnsembleOptions& o);
 
 /// Edge sharpness and its intervals from members' curves (what `analyze` recomputes from a file).

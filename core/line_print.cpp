@@ -7,8 +7,7 @@
 
 namespace tonerdem {
 
-LinePrintResult run_line_print(const Config& c, std::uint64_t member,
-                               const std::function<void(double)>& progress) {
+LinePrintResult run_line_print(const Config& c, std::uint64_t member, const LinePrintHooks& hooks) {
   const PrintPlan plan = plan_print(c);
   DrumInflow inflow(c, member);
   Scenario sc = build_print_scenario(c, plan, inflow);
@@ -19,13 +18,18 @@ LinePrintResult run_line_print(const Config& c, std::uint64_t member,
   LinePrintResult r;
   const auto steps = static_cast<std::uint64_t>(std::ceil(plan.duration / c.simulation.dt));
   const auto t0 = std::chrono::steady_clock::now();
+  bool snapped = false;
   for (std::uint64_t k = 1; k <= steps; ++k) {
     sim.step();
     while (inflow.slabs_added() < inflow.slabs_due(sim.time()))
       sim.insert([&](ParticleStore& p) { inflow.add_slab(p); });
     recorder.observe(sim.particles(), sim.time());
     r.particle_steps += static_cast<double>(sim.particles().body_count());
-    if (progress && k % 20000 == 0) progress(static_cast<double>(k) / static_cast<double>(steps));
+    if (hooks.progress && k % 20000 == 0) hooks.progress(static_cast<double>(k) / static_cast<double>(steps));
+    if (hooks.snapshot && !snapped && sim.time() >= hooks.snapshot_time) {
+      hooks.snapshot(sim.particles());
+      snapped = true;
+    }
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.steps = steps;

@@ -18,8 +18,15 @@ struct LinePrintResult {
   std::uint64_t inflow_particles = 0;
 };
 
-/// Runs member `member` (its own inflow stream). `progress(fraction)` is called now and then.
-LinePrintResult run_line_print(const Config& c, std::uint64_t member,
-                               const std::function<void(double)>& progress = {});
+/// Optional observers of a print: progress(fraction) now and then; snapshot(store) once, at the
+/// first step at or after snapshot_time.
+struct LinePrintHooks {
+  std::function<void(double)> progress;
+  double snapshot_time = 0.0;
+  std::function<void(const ParticleStore&)> snapshot;
+};
+
+/// Runs member `member` (its own inflow stream).
+LinePrintResult run_line_print(const Config& c, std::uint64_t member, const LinePrintHooks& hooks = {});
 
 }  // namespace tonerdem

@@ -29,7 +29,10 @@ PrintPlan plan_print(const Config& c) {
   p.track_off = pr.line_start + p.line_length / p.drum_speed;
   p.record_x = pr.record_x;
   // The drum point at x = 0 at t_off reaches the recorder after record_x / v_d; then the tail.
-  const double margin = p.line_length;
+  const double margin = 0.5 * p.line_length;
+  if (p.drum_speed * p.track_on < margin)
+    throw InputError("print.line_start must be at least half the line's travel time, so the curve "
+                     "starts on drum that passed the nip after t = 0");
   p.duration = p.track_off + (margin + p.record_x) / p.drum_speed + pr.tail;
   p.curve_x0 = p.drum_speed * p.track_on - margin;
   p.curve_bins = static_cast<std::size_t>(std::ceil((p.line_length + 2 * margin) / pr.coverage_bin));
@@ -150,7 +153,9 @@ Scenario build_print_scenario(const Config& c, const PrintPlan& plan, DrumInflow
     setup.fields->track_on = plan.track_on;
     setup.fields->track_off = plan.track_off;
   }
-  inflow.fill(s.particles, -half, half);
+  // The drum carries its layer up to the nip: downstream of it the drum at t = 0 would hold toner
+  // that never passed the nip (a start-up artefact on the coverage curve).
+  inflow.fill(s.particles, -half, 0.0);
   return s;
 }
 

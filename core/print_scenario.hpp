@@ -20,7 +20,7 @@ struct PrintPlan {
   double record_x = 0.0;               ///< [m]
   double duration = 0.0;               ///< until the line's end and a tail passed the recorder [s]
   /// Drum positions p = v_d t - x of the coverage curve: the line spans [v_d t_on, v_d t_off)
-  /// plus a margin of one line length on either side.
+  /// plus a margin of half a line length on either side.
   double curve_x0 = 0.0;
   std::size_t curve_bins = 0;
 };
@@ -64,7 +64,7 @@ class CoverageRecorder {
 };
 
 /// The simulation set-up of a print for ensemble member `member` (rollers, fields with the print
-/// schedule, the initial drum layer over the window).
+/// schedule, the initial drum layer upstream of the nip).
 Scenario build_print_scenario(const Config& c, const PrintPlan& plan, DrumInflow& inflow);
 
 }  // namespace tonerdem

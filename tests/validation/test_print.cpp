@@ -1,0 +1,82 @@
+// The line print: plan, coverage recorder, and an ensemble independent of its number of workers.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/ensemble.hpp"
+#include "core/print_scenario.hpp"
+
+using namespace tonerdem;
+
+namespace {
+
+/// A short print in a narrow window: one pixel, a few dozen particles.
+Config tiny_print() {
+  Config c;
+  c.domain.width = 0.2e-3;
+  c.print.line_pixels = 1;
+  c.print.line_start = 0.08e-3;
+  c.print.tail = 0.01e-3;
+  c.print.record_x = 0.08e-3;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the print plan: line length from pixels and resolution, the schedule", "[print]") {
+  Config c;
+  c.print.line_pixels = 4;
+  c.print.resolution_dpi = 600;
+  const PrintPlan p = plan_print(c);
+  CHECK(p.line_length == Approx(4 * 25.4e-3 / 600).epsilon(1e-15));  // 169.33 um
+  CHECK(p.track_off - p.track_on == Approx(p.line_length / c.rollers.drum_surface_speed));
+  CHECK(p.curve_x0 == Approx(p.drum_speed * p.track_on - 0.5 * p.line_length));
+  CHECK(p.duration > p.track_off + p.record_x / p.drum_speed);
+}
+
+TEST_CASE("the coverage recorder records drum positions of particles crossing it on the drum",
+          "[print]") {
+  Config c;
+  const PrintPlan plan = plan_print(c);
+  CoverageRecorder rec(c, plan);
+  const double r = 4e-6, R = c.rollers.drum_radius, xr = plan.record_x;
+  const double surface = c.rollers.gap + R - std::sqrt(R * R - xr * xr);  // drum above the recorder
+  ParticleStore p;
+  const ClusterTemplate one = ClusterTemplate::single();
+  p.add_body(one, r, 1700, toner, xr - 1e-6, surface - r + 1e-8, 0.0);   // on the drum
+  p.add_body(one, r, 1700, toner, xr - 2e-6, surface - r - 5e-6, 0.0);   // 5 um below it
+  p.add_body(one, r, 1700, toner, xr - 50e-6, surface - r, 0.0);         // not crossing
+  rec.observe(p, 1e-3);
+  for (std::size_t i = 0; i < 3; ++i) p.x[i] += 3e-6;
+  for (std::size_t i = 0; i < 3; ++i) p.sx[i] = p.x[i];
+  const double t = 1.01e-3;
+  rec.observe(p, t);
+  REQUIRE(rec.footprints().size() == 1);
+  const double x = plan.record_x + 2e-6;
+  CHECK(rec.footprints()[0].begin == Approx(plan.drum_speed * t - (x + r)).epsilon(1e-12));
+  CHECK(rec.footprints()[0].end == Approx(plan.drum_speed * t - (x - r)).epsilon(1e-12));
+  rec.observe(p, 1.02e-3);  // no new crossing
+  CHECK(rec.footprints().size() == 1);
+}
+
+TEST_CASE("an ensemble gives identical members and aggregates with 1 and 2 workers", "[print]") {
+  const Config c = tiny_print();
+  EnsembleOptions o;
+  o.members = 2;
+  o.progress = false;
+  o.bootstrap_resamples = 50;
+  o.workers = 1;
+  const EnsembleResult a = run_ensemble(c, o);
+  o.workers = 2;
+  const EnsembleResult b = run_ensemble(c, o);
+  double covered = 0.0;
+  for (std::size_t k = 0; k < o.members; ++k) {
+    CHECK(a.members[k].coverage.value == b.members[k].coverage.value);
+    CHECK(a.members[k].particle_steps == b.members[k].particle_steps);
+    for (double v : a.members[k].coverage.value) covered += v;
+  }
+  CHECK(covered > 0.0);  // toner was printed
+  CHECK(a.average.value == b.average.value);
+  CHECK(a.analysis_error == b.analysis_error);
+  // The members differ from each other (independent inflows).
+  CHECK(a.members[0].coverage.value != a.members[1].coverage.value);
+}
