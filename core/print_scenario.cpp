@@ -128,34 +128,14 @@ void CoverageRecorder::observe(const ParticleStore& p, double t) {
 
 Scenario build_print_scenario(const Config& c, const PrintPlan& plan, DrumInflow& inflow) {
   Scenario s;
-  const RollersConfig& rc = c.rollers;
-  SimulationSetup& setup = s.setup;
-  setup.rollers.push_back({0.0, -rc.imaging_radius, rc.imaging_radius,
-                           -rc.imaging_surface_speed / rc.imaging_radius, imaging_roller, {}});
-  setup.rollers.push_back({0.0, rc.gap + rc.drum_radius, rc.drum_radius,
-                           rc.drum_surface_speed / rc.drum_radius, drum, {}});
-  setup.gx = c.domain.gravity[0];
-  setup.gy = c.domain.gravity[1];
-  setup.dt = c.simulation.dt;
-  setup.integrator = to_kernel(c.simulation.integrator);
-  setup.skin = c.simulation.skin;
-  const double half = 0.5 * c.domain.width;
-  setup.keep_x = std::make_pair(-half, half);
-  const TonerConfig& t = c.toner;
-  const ClusterTemplate shape = ClusterTemplate::from_config(t.cluster, t.centre_distance_ratio);
-  const double m_body = cluster_mass(shape, t.radius_mean, t.density).mass;
-  const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(t.radius_mean * (1.0 - t.radius_spread), 3) * t.density;
-  setup.laws.set(toner, toner, c.toner_toner, 0.5 * m_body, 0.5 * m_min, "toner-toner");
-  setup.laws.set(toner, imaging_roller, c.toner_imaging_roller, m_body, m_min, "toner-imaging roller");
-  setup.laws.set(toner, drum, c.toner_drum, m_body, m_min, "toner-DI-drum");
-  setup.fields = make_field_setup(c, nip_geometry(c));
-  if (setup.fields) {
-    setup.fields->track_on = plan.track_on;
-    setup.fields->track_off = plan.track_off;
+  s.setup = nip_setup(c);
+  if (s.setup.fields) {
+    s.setup.fields->track_on = plan.track_on;
+    s.setup.fields->track_off = plan.track_off;
   }
   // The drum carries its layer up to the nip: downstream of it the drum at t = 0 would hold toner
   // that never passed the nip (a start-up artefact on the coverage curve).
-  inflow.fill(s.particles, -half, 0.0);
+  inflow.fill(s.particles, -0.5 * c.domain.width, 0.0);
   return s;
 }
 

@@ -50,12 +50,19 @@ double sphere_mass(double r, double rho) { return 4.0 / 3.0 * std::numbers::pi *
 
 }  // namespace
 
-Scenario build_settling_scenario(const Config& c) {
-  Scenario s;
-  const RollersConfig& rc = c.rollers;
-  const TonerConfig& tc = c.toner;
-  SimulationSetup& setup = s.setup;
+void set_toner_laws(const Config& c, ContactLaws& laws) {
+  const TonerConfig& t = c.toner;
+  const ClusterTemplate shape = ClusterTemplate::from_config(t.cluster, t.centre_distance_ratio);
+  const double m_body = cluster_mass(shape, t.radius_mean, t.density).mass;
+  const double m_min = sphere_mass(t.radius_mean * (1.0 - t.radius_spread), t.density);
+  laws.set(toner, toner, c.toner_toner, 0.5 * m_body, 0.5 * m_min, "toner-toner");
+  laws.set(toner, imaging_roller, c.toner_imaging_roller, m_body, m_min, "toner-imaging roller");
+  laws.set(toner, drum, c.toner_drum, m_body, m_min, "toner-DI-drum");
+}
 
+SimulationSetup nip_setup(const Config& c) {
+  const RollersConfig& rc = c.rollers;
+  SimulationSetup setup;
   // Imaging roller: centre below the nip, top at y = 0, turning clockwise so its top moves +x.
   setup.rollers.push_back({0.0, -rc.imaging_radius, rc.imaging_radius,
                            -rc.imaging_surface_speed / rc.imaging_radius, imaging_roller, {}});
@@ -69,15 +76,20 @@ Scenario build_settling_scenario(const Config& c) {
   setup.skin = c.simulation.skin;
   const double half = 0.5 * c.domain.width;
   setup.keep_x = std::make_pair(-half, half);
+  set_toner_laws(c, setup.laws);
+  setup.fields = make_field_setup(c, nip_geometry(c));  // the imaging roller is boundary 0
+  return setup;
+}
 
+Scenario build_settling_scenario(const Config& c) {
+  Scenario s;
+  const RollersConfig& rc = c.rollers;
+  const TonerConfig& tc = c.toner;
+  s.setup = nip_setup(c);
+  const double half = 0.5 * c.domain.width;
   const ClusterTemplate shape = ClusterTemplate::from_config(tc.cluster, tc.centre_distance_ratio);
   const double r_min = tc.radius_mean * (1.0 - tc.radius_spread);
   const double r_max = tc.radius_mean * (1.0 + tc.radius_spread);
-  const double m_body = cluster_mass(shape, tc.radius_mean, tc.density).mass;
-  const double m_min = sphere_mass(r_min, tc.density);
-  setup.laws.set(toner, toner, c.toner_toner, 0.5 * m_body, 0.5 * m_min, "toner-toner");
-  setup.laws.set(toner, imaging_roller, c.toner_imaging_roller, m_body, m_min, "toner-imaging roller");
-  setup.laws.set(toner, drum, c.toner_drum, m_body, m_min, "toner-DI-drum");
 
   // Extent of a particle from its centre of mass, in sphere radii.
   double extent = 1.0;
@@ -109,7 +121,6 @@ Scenario build_settling_scenario(const Config& c) {
       break;
     }
   }
-  setup.fields = make_field_setup(c, nip_geometry(c));  // the imaging roller is boundary 0
   return s;
 }
 

@@ -12,6 +12,14 @@ struct Scenario {
   SimulationSetup setup;
 };
 
+/// The contact laws of toner on toner, on the imaging roller and on the DI-drum, calibrated for a
+/// mean-sized particle (the stability check uses the smallest sphere).
+void set_toner_laws(const Config& c, ContactLaws& laws);
+
+/// The nip of the configuration without particles: both rollers turning, the body acceleration,
+/// the time integration, outflow at the window's ends, the toner's contact laws and the fields.
+SimulationSetup nip_setup(const Config& c);
+
 /// Builds the scenario from a validated config; InputError if the toner cannot be placed.
 Scenario build_settling_scenario(const Config& config);
 

@@ -31,11 +31,7 @@ Scenario build_toner_layer(const Config& c, long n_target, bool fields) {
   setup.rollers.push_back({0.0, gap + flat_radius, flat_radius, 0.0, drum, {}});
   setup.dt = c.simulation.dt;
   setup.skin = c.simulation.skin;
-  const double m_body = cluster_mass(shape, r, t.density).mass;
-  const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r * (1.0 - t.radius_spread), 3) * t.density;
-  setup.laws.set(toner, toner, c.toner_toner, 0.5 * m_body, 0.5 * m_min, "toner-toner");
-  setup.laws.set(toner, imaging_roller, c.toner_imaging_roller, m_body, m_min, "toner-imaging roller");
-  setup.laws.set(toner, drum, c.toner_drum, m_body, m_min, "toner-DI-drum");
+  set_toner_laws(c, setup.laws);
 
   for (long j = 0; j < rows; ++j)
     for (long i = 0; i < per_row; ++i) {
