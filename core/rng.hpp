@@ -9,7 +9,13 @@
 
 namespace tonerdem {
 
-enum class RngPurpose : std::uint64_t { placement = 1, radius = 2, orientation = 3, velocity = 4 };
+enum class RngPurpose : std::uint64_t {
+  placement = 1,
+  radius = 2,
+  orientation = 3,
+  velocity = 4,
+  bootstrap = 0x626f6f74,  // "boot": the resampling of ensemble members
+};
 
 class CounterRng {
  public:

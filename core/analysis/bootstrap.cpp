@@ -12,9 +12,6 @@ namespace tonerdem::analysis {
 
 namespace {
 
-/// The RNG purpose of the bootstrap draws; distinct from the simulation's RngPurpose values.
-constexpr auto kBootstrapPurpose = static_cast<RngPurpose>(0x626f6f74);  // "boot"
-
 /// Quantile p of sorted values, linear between order statistics (Hyndman & Fan type 7).
 double quantile(const std::vector<double>& sorted, double p) {
   const double h = p * static_cast<double>(sorted.size() - 1);
@@ -50,7 +47,7 @@ BootstrapResult bootstrap_sharpness(const std::vector<CoverageCurve>& members,
   front.reserve(options.resamples);
   back.reserve(options.resamples);
   for (std::size_t b = 0; b < options.resamples; ++b) {
-    CounterRng rng(options.seed, b, kBootstrapPurpose);
+    CounterRng rng(options.seed, b, RngPurpose::bootstrap);
     std::fill(count.begin(), count.end(), 0);
     for (std::size_t draw = 0; draw < m; ++draw) {
       const auto k = static_cast<std::size_t>(rng.uniform() * static_cast<double>(m));
