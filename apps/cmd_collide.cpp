@@ -14,7 +14,8 @@ void register_collide(CLI::App& app) {
   auto dt = std::make_shared<double>(0.0);
   auto json = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand("collide", "Head-on collision of two spheres (or sphere-wall)");
-  c->add_option("--en", q->restitution, "requested coefficient of normal restitution (0, 1]")->required();
+  c->add_option("--en", q->restitution, "requested coefficient of normal restitution (0, 1]")
+      ->required();
   c->add_option("--tn", q->contact_time, "requested contact duration [s]")->required();
   c->add_option("--radius", q->radius, "sphere radius [m]")->required();
   c->add_option("--density", q->density, "density [kg/m^3]")->required();

@@ -41,9 +41,10 @@ void report(const analysis::BootstrapResult& s, std::size_t members, bool json) 
     std::printf("%s\n", j.str().c_str());
     return;
   }
-  std::printf("edge sharpness (10-90%% distance, sigmoid fit of the average of %zu members,\n"
-              "95%% bootstrap intervals over members, %zu resamples, %zu failed):\n",
-              members, s.resamples, s.failed);
+  std::printf(
+      "edge sharpness (10-90%% distance, sigmoid fit of the average of %zu members,\n"
+      "95%% bootstrap intervals over members, %zu resamples, %zu failed):\n",
+      members, s.resamples, s.failed);
   std::printf("  front  %8.2f um   [%.2f, %.2f]%s\n", e.front.sharpness_um(), s.front_um.lower,
               s.front_um.upper, e.front.converged ? "" : "  (fit did not converge)");
   std::printf("  back   %8.2f um   [%.2f, %.2f]%s\n", e.back.sharpness_um(), s.back_um.lower,
@@ -68,16 +69,18 @@ void run(const EnsembleCliOptions& o) {
   write_coverage_png(png, curves, r.average, r.sharpness->estimate);
   report(*r.sharpness, r.members.size(), o.json);
   if (!o.json)
-    std::printf("%zu members in %.1f s (%.3g particle-steps/s, %d workers); results: %s, picture: %s\n",
-                r.members.size(), r.wall_seconds, r.particle_steps / r.wall_seconds, o.workers,
-                o.output.c_str(), png.c_str());
+    std::printf(
+        "%zu members in %.1f s (%.3g particle-steps/s, %d workers); results: %s, picture: %s\n",
+        r.members.size(), r.wall_seconds, r.particle_steps / r.wall_seconds, o.workers,
+        o.output.c_str(), png.c_str());
 }
 
 }  // namespace
 
 void register_ensemble(CLI::App& app) {
   auto o = std::make_shared<EnsembleCliOptions>();
-  CLI::App* c = app.add_subcommand("ensemble", "N stochastic line prints, averaged coverage and edge sharpness");
+  CLI::App* c = app.add_subcommand(
+      "ensemble", "N stochastic line prints, averaged coverage and edge sharpness");
   c->add_option("--config", o->config, "TOML configuration (default: the embedded one)");
   c->add_option("--members", o->members, "ensemble size (default: print.members)");
   c->add_option("--workers", o->workers, "concurrent members (oneTBB)")->check(CLI::PositiveNumber);
@@ -88,7 +91,8 @@ void register_ensemble(CLI::App& app) {
 
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* a = app.add_subcommand("analyze", "Coverage fits and edge sharpness of an ensemble file");
+  CLI::App* a =
+      app.add_subcommand("analyze", "Coverage fits and edge sharpness of an ensemble file");
   a->add_option("file", *file, "ensemble HDF5 file")->required();
   a->add_flag("--json", *json, "print a JSON summary");
   a->callback([file, json] {

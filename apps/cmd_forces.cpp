@@ -43,7 +43,8 @@ void run_magnet(const MagnetOptions& o) {
   const std::optional<FieldSetup> f = make_field_setup(c, nip_geometry(c));
   const mag::FieldSample s = f->magnet->sample(o.x, o.y);
   if (!s.inside) throw InputError("the point is outside the magnet's field map");
-  const ClusterTemplate shape = ClusterTemplate::from_config(c.toner.cluster, c.toner.centre_distance_ratio);
+  const ClusterTemplate shape =
+      ClusterTemplate::from_config(c.toner.cluster, c.toner.centre_distance_ratio);
   const double volume = cluster_mass(shape, c.toner.radius_mean, 1.0).mass;  // density 1: volume
   const mag::Vec2 m = mag::magnetic_moment(f->magnetization, s.b, volume);
   const std::array<double, 2> force = mag::magnet_force(m, s.grad);

@@ -32,8 +32,9 @@ void run_print(const PrintOptions& o) {
   if (!o.snapshot.empty()) {
     hooks.snapshot_time = 0.5 * (plan.track_on + plan.track_off);  // in the middle of the line
     hooks.snapshot = [&](const ParticleStore& p) {
-      write_nip_snapshot_png(o.snapshot, p, c, "The nip in the middle of the line print, member " +
-                                                   std::to_string(o.member));
+      write_nip_snapshot_png(
+          o.snapshot, p, c,
+          "The nip in the middle of the line print, member " + std::to_string(o.member));
     };
   }
   const LinePrintResult r = run_line_print(c, o.member, hooks);
@@ -65,7 +66,8 @@ void register_print(CLI::App& app) {
   c->add_option("--config", o->config, "TOML configuration (default: the embedded one)");
   c->add_option("--member", o->member, "ensemble member index (its own random inflow)");
   c->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
-  c->add_option("--snapshot", o->snapshot, "PNG of the nip, particles coloured by charge, mid-line");
+  c->add_option("--snapshot", o->snapshot,
+                "PNG of the nip, particles coloured by charge, mid-line");
   c->add_flag("--json", o->json, "print one JSON object");
   c->add_flag("--quiet", o->quiet, "no progress line");
   c->callback([o] { run_print(*o); });

@@ -30,7 +30,7 @@ namespace tonerdem {
 namespace {
 
 constexpr std::uint64_t hex2d_seed = tonerdem::hex2d_default_seed;
-constexpr std::uint64_t warmup_steps = 200;     // as the peer benchmark's warm-up
+constexpr std::uint64_t warmup_steps = 200;  // as the peer benchmark's warm-up
 
 /// The dense hex2d state after the warm-up: particles, setup, pair list and its history.
 struct Hex2dState {

@@ -24,9 +24,12 @@ ClusterTemplate ClusterTemplate::trimer(double distance_ratio) {
 
 ClusterTemplate ClusterTemplate::from_config(ClusterShape shape, double distance_ratio) {
   switch (shape) {
-    case ClusterShape::single: return single();
-    case ClusterShape::dimer: return dimer(distance_ratio);
-    case ClusterShape::trimer: return trimer(distance_ratio);
+    case ClusterShape::single:
+      return single();
+    case ClusterShape::dimer:
+      return dimer(distance_ratio);
+    case ClusterShape::trimer:
+      return trimer(distance_ratio);
   }
   return single();
 }
@@ -35,7 +38,8 @@ RigidBodyMass cluster_mass(const ClusterTemplate& t, double radius, double densi
   const double m = 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
   RigidBodyMass out;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const double d2 = (t.offset_x[k] * t.offset_x[k] + t.offset_y[k] * t.offset_y[k]) * radius * radius;
+    const double d2 =
+        (t.offset_x[k] * t.offset_x[k] + t.offset_y[k] * t.offset_y[k]) * radius * radius;
     out.mass += m;
     out.inertia += 0.4 * m * radius * radius + m * d2;
   }

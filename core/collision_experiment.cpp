@@ -10,7 +10,8 @@ namespace tonerdem {
 namespace {
 
 void require_positive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(std::string(what) + " must be positive and finite");
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw InputError(std::string(what) + " must be positive and finite");
 }
 
 }  // namespace
@@ -20,7 +21,8 @@ CollisionResult run_collision(const CollisionRequest& q) {
   require_positive(q.density, "density");
   require_positive(q.speed, "speed");
   require_positive(q.contact_time, "contact time");
-  if (!(q.restitution > 0.0 && q.restitution <= 1.0)) throw InputError("restitution must be in (0, 1]");
+  if (!(q.restitution > 0.0 && q.restitution <= 1.0))
+    throw InputError("restitution must be in (0, 1]");
 
   const double m = 4.0 / 3.0 * std::numbers::pi * std::pow(q.radius, 3) * q.density;
   const double m_eff = q.wall ? m : 0.5 * m;
@@ -32,9 +34,11 @@ CollisionResult run_collision(const CollisionRequest& q) {
 
   SimulationSetup setup;
   setup.integrator = to_kernel(q.integrator);
-  setup.laws.set(toner, q.wall ? wall : toner, cc, m_eff, m_eff, q.wall ? "sphere-wall" : "sphere-sphere");
+  setup.laws.set(toner, q.wall ? wall : toner, cc, m_eff, m_eff,
+                 q.wall ? "sphere-wall" : "sphere-sphere");
   const double limit = setup.laws.stability_limit(setup.integrator);
-  const double dt_default = q.contact_time / (q.integrator == IntegratorKind::newmark_explicit ? 5000.0 : 500.0);
+  const double dt_default =
+      q.contact_time / (q.integrator == IntegratorKind::newmark_explicit ? 5000.0 : 500.0);
   setup.dt = q.dt ? *q.dt : std::min(dt_default, 0.5 * limit);
   setup.skin = 0.5 * q.radius;
 
@@ -80,7 +84,8 @@ CollisionResult run_collision(const CollisionRequest& q) {
     sim.step();
     const Probe now = probe();
     const double t = sim.time();
-    if (t_start < 0.0 && now.gap < 0.0) t_start = t - dt * now.gap / (now.gap - prev.gap);  // free flight: exact
+    if (t_start < 0.0 && now.gap < 0.0)
+      t_start = t - dt * now.gap / (now.gap - prev.gap);  // free flight: exact
     if (t_start >= 0.0 && t_end < 0.0 && prev.force > 0.0 && now.force <= 0.0)
       t_end = t - dt * now.force / (now.force - prev.force);
     prev = now;

@@ -16,7 +16,7 @@ struct CollisionRequest {
   double speed = 0.1;          ///< approach speed (relative normal velocity) [m/s]
   bool wall = false;           ///< sphere on a fixed plane wall instead of two spheres
   IntegratorKind integrator = IntegratorKind::velocity_verlet;
-  std::optional<double> dt;    ///< default: t_n/500 (Verlet), t_n/5000 (Newmark), at most limit/2
+  std::optional<double> dt;  ///< default: t_n/500 (Verlet), t_n/5000 (Newmark), at most limit/2
 };
 
 struct CollisionResult {

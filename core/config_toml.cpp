@@ -107,10 +107,10 @@ std::string choices() {
 }
 
 template <class S>
-using Member = std::variant<double S::*, std::int64_t S::*, std::uint64_t S::*,
-                            std::array<double, 2> S::*, IntegratorKind S::*, ClusterShape S::*,
-                            AdhesionKind S::*, MagnetModel S::*, MagnetizationCurve S::*,
-                            bool S::*, std::string S::*>;
+using Member =
+    std::variant<double S::*, std::int64_t S::*, std::uint64_t S::*, std::array<double, 2> S::*,
+                 IntegratorKind S::*, ClusterShape S::*, AdhesionKind S::*, MagnetModel S::*,
+                 MagnetizationCurve S::*, bool S::*, std::string S::*>;
 
 template <class S>
 struct Field {
@@ -183,14 +183,17 @@ constexpr auto contact_fields = std::to_array<Field<Con>>({
     {"adhesion", &Con::adhesion, finite, "",
      "Hamaker adhesion: none, surface (d = max(gap, z0)) or centre_distance (the paper's eq. 4.1)"},
     {"hamaker_constant", &Con::hamaker_constant, non_negative, "J", "Hamaker constant A"},
-    {"adhesion_z0", &Con::adhesion_z0, positive, "m", "minimum surface separation of the surface model"},
+    {"adhesion_z0", &Con::adhesion_z0, positive, "m",
+     "minimum surface separation of the surface model"},
     {"pull_off_distance", &Con::pull_off_distance, positive, "m",
      "gap at which an adhesive contact ends (its history is kept up to it)",
      "> adhesion_z0 and < simulation.skin"},
 });
 constexpr auto magnet_fields = std::to_array<Field<Mag>>({
-    {"model", &Mag::model, finite, "", "none, knife (an analytic magnet block) or map (a field file)"},
-    {"map_file", &Mag::map_file, finite, "", "field map for model = map: .h5 or .csv (x, y, Bx, By)"},
+    {"model", &Mag::model, finite, "",
+     "none, knife (an analytic magnet block) or map (a field file)"},
+    {"map_file", &Mag::map_file, finite, "",
+     "field map for model = map: .h5 or .csv (x, y, Bx, By)"},
     {"remanence", &Mag::remanence, non_negative, "T", "knife: remanence B_r of the block"},
     {"block_width", &Mag::block_width, positive, "m", "knife: tangential width of the block"},
     {"block_height", &Mag::block_height, positive, "m", "knife: radial height of the block"},
@@ -213,8 +216,10 @@ constexpr auto electric_fields = std::to_array<Field<Ele>>({
     {"enabled", &Ele::enabled, finite, "", "electric forces and the charge model"},
     {"drum_voltage", &Ele::drum_voltage, finite, "V", "DI-drum track voltage"},
     {"layer_thickness", &Ele::layer_thickness, positive, "m", "SiOx layer on the drum, d_l"},
-    {"layer_permittivity", &Ele::layer_permittivity, positive, "", "relative permittivity of the layer"},
-    {"footprint", &Ele::footprint, positive, "", "alpha: area alpha R^2 per particle in the bulk (eq. 6.10)"},
+    {"layer_permittivity", &Ele::layer_permittivity, positive, "",
+     "relative permittivity of the layer"},
+    {"footprint", &Ele::footprint, positive, "",
+     "alpha: area alpha R^2 per particle in the bulk (eq. 6.10)"},
     {"bulk_force_factor", &Ele::bulk_force_factor, positive, "",
      "0.5: conductor pressure sigma E/2; 1: eq. 6.10 as printed (sigma E)"},
     {"range", &Ele::range, positive, "m", "gap within which a particle couples to the drum"},
@@ -223,19 +228,24 @@ constexpr auto electric_fields = std::to_array<Field<Ele>>({
     {"r_tt", &Ele::r_tt, positive, "ohm", "toner-toner contact resistance"},
     {"r_ti", &Ele::r_ti, positive, "ohm", "toner-imaging roller contact resistance"},
     {"r_ul", &Ele::r_ul, positive, "ohm", "leakage resistance through the layer when touching"},
-    {"path_interval", &Ele::path_interval, at_least_one, "", "steps between conducting-path searches"},
+    {"path_interval", &Ele::path_interval, at_least_one, "",
+     "steps between conducting-path searches"},
 });
 constexpr auto print_fields = std::to_array<Field<Pri>>({
-    {"resolution_dpi", &Pri::resolution_dpi, positive, "1/inch", "print resolution (pixel pitch 25.4 mm / dpi)"},
+    {"resolution_dpi", &Pri::resolution_dpi, positive, "1/inch",
+     "print resolution (pixel pitch 25.4 mm / dpi)"},
     {"line_pixels", &Pri::line_pixels, at_least_one, "", "line length in pixels along the drum"},
-    {"line_start", &Pri::line_start, non_negative, "s", "time the track switches on (the nip fills before)"},
-    {"tail", &Pri::tail, non_negative, "s", "time simulated after the line's end passed the recorder"},
-    {"inflow_thickness", &Pri::inflow_thickness, positive, "m", "toner layer on the DI-drum entering the window",
-     "< rollers.gap"},
+    {"line_start", &Pri::line_start, non_negative, "s",
+     "time the track switches on (the nip fills before)"},
+    {"tail", &Pri::tail, non_negative, "s",
+     "time simulated after the line's end passed the recorder"},
+    {"inflow_thickness", &Pri::inflow_thickness, positive, "m",
+     "toner layer on the DI-drum entering the window", "< rollers.gap"},
     {"inflow_packing", &Pri::inflow_packing, open_unit, "", "area fraction of the inflow layer"},
     {"record_x", &Pri::record_x, finite, "m", "x of the coverage recorder downstream of the nip",
      "inside the window, > 0"},
-    {"on_drum_gap", &Pri::on_drum_gap, positive, "m", "gap below which a particle counts as on the drum"},
+    {"on_drum_gap", &Pri::on_drum_gap, positive, "m",
+     "gap below which a particle counts as on the drum"},
     {"coverage_bin", &Pri::coverage_bin, positive, "m", "bin width of the coverage curves"},
     {"members", &Pri::members, at_least_one, "", "ensemble size (independent random inflows)"},
 });
@@ -276,7 +286,8 @@ void for_each_table(Fn&& fn) {
   fn(Table<Mag>{"magnet", &Config::magnet, magnet_fields, "the magnet inside the imaging roller"});
   fn(Table<Mz>{"magnetization", &Config::magnetization, magnetization_fields,
                "magnetization of the toner and dipole interactions"});
-  fn(Table<Ele>{"electric", &Config::electric, electric_fields, "electric forces and charge model"});
+  fn(Table<Ele>{"electric", &Config::electric, electric_fields,
+                "electric forces and charge model"});
   fn(Table<Pri>{"print", &Config::print, print_fields, "a line print and its ensemble"});
   fn(Table<Out>{"output", &Config::output, output_fields, "what a run writes"});
 }
@@ -489,15 +500,19 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
   const MagnetConfig& mag = cfg.magnet;
   require(mag.model != MagnetModel::map || !mag.map_file.empty(), "magnet.map_file",
           "must name a field map (.h5 or .csv) when magnet.model = \"map\"");
-  require(mag.model != MagnetModel::knife || mag.depth + mag.block_height < cfg.rollers.imaging_radius,
-          "magnet.block_height",
-          cat("depth + block_height must be < rollers.imaging_radius = ", num(cfg.rollers.imaging_radius),
-              " m (the magnet sits inside the roller), got ", num(mag.depth + mag.block_height), " m"));
+  require(
+      mag.model != MagnetModel::knife || mag.depth + mag.block_height < cfg.rollers.imaging_radius,
+      "magnet.block_height",
+      cat("depth + block_height must be < rollers.imaging_radius = ",
+          num(cfg.rollers.imaging_radius), " m (the magnet sits inside the roller), got ",
+          num(mag.depth + mag.block_height), " m"));
   const PrintConfig& pr = cfg.print;
   require(pr.inflow_thickness < cfg.rollers.gap, "print.inflow_thickness",
-          cat("must be < rollers.gap = ", num(cfg.rollers.gap), " m, got ", num(pr.inflow_thickness), " m"));
+          cat("must be < rollers.gap = ", num(cfg.rollers.gap), " m, got ",
+              num(pr.inflow_thickness), " m"));
   require(pr.record_x > 0.0 && pr.record_x < 0.5 * cfg.domain.width, "print.record_x",
-          cat("must be in (0, domain.width / 2 = ", num(0.5 * cfg.domain.width), ") m, got ", num(pr.record_x), " m"));
+          cat("must be in (0, domain.width / 2 = ", num(0.5 * cfg.domain.width), ") m, got ",
+              num(pr.record_x), " m"));
   const TonerConfig& toner = cfg.toner;
   require(toner.cluster == ClusterShape::single || open_unit.contains(toner.centre_distance_ratio),
           "toner.centre_distance_ratio",

@@ -20,9 +20,10 @@ void ContactLaws::set(std::uint8_t a, std::uint8_t b, const ContactConfig& c, do
   law.gamma_s = c.tangential_damping_ratio * nc.gamma;
   law.mu_s = c.mu_static;
   law.mu_d = c.mu_dynamic;
-  law.adhesion = c.adhesion == AdhesionKind::surface           ? kernels::AdhesionModel::surface
-                 : c.adhesion == AdhesionKind::centre_distance ? kernels::AdhesionModel::centre_distance
-                                                               : kernels::AdhesionModel::none;
+  law.adhesion = c.adhesion == AdhesionKind::surface ? kernels::AdhesionModel::surface
+                 : c.adhesion == AdhesionKind::centre_distance
+                     ? kernels::AdhesionModel::centre_distance
+                     : kernels::AdhesionModel::none;
   law.hamaker = c.hamaker_constant;
   law.z0 = c.adhesion_z0;
   law.pull_off = c.pull_off_distance;
@@ -42,7 +43,8 @@ double ContactLaws::pair_limit(const PairInfo& p, kernels::Integrator integrator
   // Tangential mode of a sphere: effective mass m/(1 + m R^2/I) = 2/7 m. The Newmark scheme is
   // unstable for an undamped spring (gamma_s = 0) at any dt; there the Coulomb cap bounds it.
   if (integrator == kernels::Integrator::velocity_verlet || l.gamma_s > 0.0)
-    limit = std::min(limit, kernels::stability_limit(integrator, l.k_s, l.gamma_s, 2.0 / 7.0 * p.m_min));
+    limit = std::min(limit,
+                     kernels::stability_limit(integrator, l.k_s, l.gamma_s, 2.0 / 7.0 * p.m_min));
   return limit;
 }
 

@@ -19,9 +19,10 @@ inline constexpr int material_count = 4;
 class ContactLaws {
  public:
   /// Calibrates the pair (a, b) so that a head-on collision of reduced mass m_reference has the
-  /// configured e_n and t_n. m_min is the smallest reduced mass the pair can meet (stability check).
-  void set(std::uint8_t a, std::uint8_t b, const ContactConfig& c, double m_reference,
-           double m_min, std::string name);
+  /// configured e_n and t_n. m_min is the smallest reduced mass the pair can meet (stability
+  /// check).
+  void set(std::uint8_t a, std::uint8_t b, const ContactConfig& c, double m_reference, double m_min,
+           std::string name);
 
   /// Sets the constants of pair (a, b) directly (peer benchmarks that prescribe k and gamma).
   void set_law(std::uint8_t a, std::uint8_t b, const kernels::ContactLaw& law, double m_min,

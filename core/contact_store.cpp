@@ -68,20 +68,21 @@ std::size_t ContactStore::touching_pairs() const {
 }
 
 std::size_t ContactStore::touching_boundaries() const {
-  return static_cast<std::size_t>(std::count(boundary_touching_.begin(), boundary_touching_.end(), 1));
+  return static_cast<std::size_t>(
+      std::count(boundary_touching_.begin(), boundary_touching_.end(), 1));
 }
 
-kernels::ContactEnergy ContactStore::contact_energy(const kernels::SphereView& s,
-                                                    const kernels::PeriodicBox& box,
-                                                    const kernels::ContactLawTable& laws,
-                                                    const std::vector<kernels::PlaneWall>& walls,
-                                                    const std::vector<kernels::Roller>& rollers) const {
-  kernels::ContactEnergy e = kernels::pair_contact_energy(s, box, laws, pairs_.size(), pairs_.data(),
-                                                         eta_.data(), touching_.data());
+kernels::ContactEnergy ContactStore::contact_energy(
+    const kernels::SphereView& s, const kernels::PeriodicBox& box,
+    const kernels::ContactLawTable& laws, const std::vector<kernels::PlaneWall>& walls,
+    const std::vector<kernels::Roller>& rollers) const {
+  kernels::ContactEnergy e = kernels::pair_contact_energy(
+      s, box, laws, pairs_.size(), pairs_.data(), eta_.data(), touching_.data());
   // Boundary overlaps are kept per sphere (the largest); it stands for each touching boundary.
   const std::size_t n = boundary_overlap_.size();
   for (std::size_t w = 0; w < static_cast<std::size_t>(n_boundaries_); ++w) {
-    const std::uint8_t mw = w < walls.size() ? walls[w].material : rollers[w - walls.size()].material;
+    const std::uint8_t mw =
+        w < walls.size() ? walls[w].material : rollers[w - walls.size()].material;
     for (std::size_t i = 0; i < n; ++i) {
       if (!boundary_touching_[w * n + i]) continue;
       const kernels::ContactLaw& law = laws(s.material[i], mw);

@@ -30,7 +30,8 @@ class ContactStore {
   std::size_t touching_pairs() const;
   std::size_t touching_boundaries() const;
   /// Spring energy and largest overlap of all touching contacts (pairs and boundaries).
-  kernels::ContactEnergy contact_energy(const kernels::SphereView& s, const kernels::PeriodicBox& box,
+  kernels::ContactEnergy contact_energy(const kernels::SphereView& s,
+                                        const kernels::PeriodicBox& box,
                                         const kernels::ContactLawTable& laws,
                                         const std::vector<kernels::PlaneWall>& walls,
                                         const std::vector<kernels::Roller>& rollers) const;

@@ -42,7 +42,8 @@ EnsembleResult run_ensemble(const Config& c, const EnsembleOptions& o) {
       if (!o.progress) return;
       const std::lock_guard<std::mutex> lock(report);
       steps_done += r.members[k].particle_steps;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "\r[ensemble] %zu/%zu members  ETA %.0f s  %.3g particle-steps/s   ", n,
                    o.members, el * static_cast<double>(o.members - n) / static_cast<double>(n),
                    steps_done / el);
@@ -76,7 +77,8 @@ void write_ensemble_file(const std::string& path, const Config& c, const Ensembl
   f.set_attribute("/config", "toml", to_toml(c));
   const std::size_t n = r.members.size(), bins = r.average.value.size();
   std::vector<double> matrix;
-  for (const LinePrintResult& m : r.members) matrix.insert(matrix.end(), m.coverage.value.begin(), m.coverage.value.end());
+  for (const LinePrintResult& m : r.members)
+    matrix.insert(matrix.end(), m.coverage.value.begin(), m.coverage.value.end());
   f.write_matrix("/members/coverage", matrix, n, bins);
   std::vector<double> wall, steps;
   for (const LinePrintResult& m : r.members) {
@@ -91,7 +93,8 @@ void write_ensemble_file(const std::string& path, const Config& c, const Ensembl
   f.write("/aggregate/coverage", r.average.value);
   f.set_attribute("/aggregate", "x0_m", r.average.x0);
   f.set_attribute("/aggregate", "bin_width_m", r.average.bin_width);
-  const auto edge = [&](const std::string& g, const analysis::EdgeFit& e, const analysis::ConfidenceInterval& ci) {
+  const auto edge = [&](const std::string& g, const analysis::EdgeFit& e,
+                        const analysis::ConfidenceInterval& ci) {
     f.set_attribute(g, "sharpness_um", e.sharpness_um());
     f.set_attribute(g, "ci95_lower_um", ci.lower);
     f.set_attribute(g, "ci95_upper_um", ci.upper);
@@ -104,7 +107,9 @@ void write_ensemble_file(const std::string& path, const Config& c, const Ensembl
     const analysis::BootstrapResult& s = *r.sharpness;
     edge("/fit/front", s.estimate.front, s.front_um);
     edge("/fit/back", s.estimate.back, s.back_um);
-    f.set_attribute("/fit", "model", std::string(analysis::kDefaultModel == analysis::SigmoidModel::erf ? "erf" : "logistic"));
+    f.set_attribute(
+        "/fit", "model",
+        std::string(analysis::kDefaultModel == analysis::SigmoidModel::erf ? "erf" : "logistic"));
     f.set_attribute("/fit", "bootstrap_resamples", static_cast<std::int64_t>(s.resamples));
     f.set_attribute("/fit", "bootstrap_failed", static_cast<std::int64_t>(s.failed));
   } else {

@@ -2,8 +2,8 @@
 
 #include "core/geometry.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tonerdem {
@@ -19,12 +19,14 @@ FieldPhysics::FieldPhysics(FieldSetup setup) : setup_(std::move(setup)) {
 }
 
 void FieldPhysics::add_loads(ParticleStore& p, const ContactStore& contacts,
-                             const kernels::PeriodicBox& box, double t, double dt, std::uint64_t step) {
+                             const kernels::PeriodicBox& box, double t, double dt,
+                             std::uint64_t step) {
   if (setup_.magnet) add_magnetic(p, box, step);
   if (setup_.electric) add_electric(p, contacts, box, t, dt, step);
 }
 
-void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step) {
+void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box,
+                                std::uint64_t step) {
   const std::size_t n = p.body_count();
   const mag::FieldMap& field = *setup_.magnet;
   // The moments m = M(|B|) V B/|B|, B = B_m + B_a (the others' field of the last update), and the
@@ -133,10 +135,9 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
   for (std::size_t i = 0; i < n; ++i) {
     if (capacitance_[i] == 0.0 || delta_v_[i] == 0.0) continue;
     const double r = radius_[i], dv = delta_v_[i];
-    const double f = gap_[i] <= 0.0
-                         ? e.bulk_force_factor * eps_layer * e.footprint * r * r * dv * dv /
-                               (e.layer_thickness * e.layer_thickness)
-                         : sphere_plane_.force(r, gap_[i] + d_equiv, dv);
+    const double f = gap_[i] <= 0.0 ? e.bulk_force_factor * eps_layer * e.footprint * r * r * dv *
+                                          dv / (e.layer_thickness * e.layer_thickness)
+                                    : sphere_plane_.force(r, gap_[i] + d_equiv, dv);
     const std::uint32_t s = nearest_[i];
     const double ux = setup_.drum_cx - p.sx[s], uy = setup_.drum_cy - p.sy[s];
     const double inv = 1.0 / std::sqrt(ux * ux + uy * uy);

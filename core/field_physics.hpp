@@ -27,7 +27,7 @@ struct FieldSetup {
   std::optional<kernels::magnetic::FieldMap> magnet;  ///< B_m of the magnet; none: no magnet
   kernels::magnetic::MagnetizationParams magnetization;
   bool dipoles = false;
-  double dipole_cutoff = 0.0;        ///< r_c [m]
+  double dipole_cutoff = 0.0;         ///< r_c [m]
   std::uint64_t dipole_interval = 1;  ///< steps between dipole-sum updates
   bool electric = false;
   ElectricConfig electric_params;
@@ -60,7 +60,8 @@ class FieldPhysics {
   void add_magnetic(ParticleStore& p, const kernels::PeriodicBox& box, std::uint64_t step);
   void add_electric(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box,
                     double t, double dt, std::uint64_t step);
-  void update_paths(ParticleStore& p, const ContactStore& contacts, const kernels::PeriodicBox& box);
+  void update_paths(ParticleStore& p, const ContactStore& contacts,
+                    const kernels::PeriodicBox& box);
 
   FieldSetup setup_;
   kernels::SpherePlaneForceTable sphere_plane_;

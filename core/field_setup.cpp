@@ -14,9 +14,12 @@ namespace mag = kernels::magnetic;
 
 mag::MagnetizationLaw to_kernel(MagnetizationCurve c) {
   switch (c) {
-    case MagnetizationCurve::linear_saturating: return mag::MagnetizationLaw::linear_saturating;
-    case MagnetizationCurve::langevin: return mag::MagnetizationLaw::langevin;
-    case MagnetizationCurve::froehlich_kennelly: return mag::MagnetizationLaw::froehlich_kennelly;
+    case MagnetizationCurve::linear_saturating:
+      return mag::MagnetizationLaw::linear_saturating;
+    case MagnetizationCurve::langevin:
+      return mag::MagnetizationLaw::langevin;
+    case MagnetizationCurve::froehlich_kennelly:
+      return mag::MagnetizationLaw::froehlich_kennelly;
   }
   return mag::MagnetizationLaw::langevin;
 }
@@ -27,12 +30,14 @@ mag::FieldMap tabulate_knife(const MagnetConfig& m, const NipGeometry& g) {
   const mag::MagnetBlock block = knife_block(m);
   const double margin = 4.0 * m.map_spacing;
   const double half = std::max(std::fabs(g.x_min), std::fabs(g.x_max));
-  const double sag = g.imaging_radius - std::sqrt(g.imaging_radius * g.imaging_radius - half * half);
+  const double sag =
+      g.imaging_radius - std::sqrt(g.imaging_radius * g.imaging_radius - half * half);
   mag::FieldMapGrid grid;
   grid.x0 = g.x_min - margin;
   grid.y0 = -sag - margin;
   grid.hx = grid.hy = m.map_spacing;
-  grid.nx = static_cast<std::size_t>(std::ceil((g.x_max - g.x_min + 2 * margin) / m.map_spacing)) + 1;
+  grid.nx =
+      static_cast<std::size_t>(std::ceil((g.x_max - g.x_min + 2 * margin) / m.map_spacing)) + 1;
   grid.ny = static_cast<std::size_t>(std::ceil((g.gap + sag + 2 * margin) / m.map_spacing)) + 1;
   return mag::tabulate_field_map(grid, [&](mag::Vec2 p) {
     return mag::magnet_field(std::span<const mag::MagnetBlock>(&block, 1), p).b;

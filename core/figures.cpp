@@ -59,7 +59,8 @@ void write_nip_snapshot_png(const std::string& png, const ParticleStore& p, cons
   const RollersConfig& r = c.rollers;
   f.drum = {0.0, r.gap + r.drum_radius, r.drum_radius};
   f.imaging_roller = {0.0, -r.imaging_radius, r.imaging_radius};
-  const double half = std::fmin(0.5 * c.domain.width, 5.0 * r.gap);  // the nip, not the whole window
+  const double half =
+      std::fmin(0.5 * c.domain.width, 5.0 * r.gap);  // the nip, not the whole window
   f.x_min = -half;
   f.x_max = half;
   f.y_min = -0.2 * r.gap;

@@ -43,7 +43,12 @@ Hex2dProblem build_hex2d(Hex2dVariant variant, long n_target, std::uint64_t seed
   const double gamma = 2.0 * m_star * beta;
   const double m_min = 0.5 * 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * rho;
   s.laws.set_law(toner, toner,
-                 {.k = k, .gamma = gamma, .k_s = 2.0 / 7.0 * k, .gamma_s = 0.5 * gamma, .mu_s = 0.3, .mu_d = 0.3},
+                 {.k = k,
+                  .gamma = gamma,
+                  .k_s = 2.0 / 7.0 * k,
+                  .gamma_s = 0.5 * gamma,
+                  .mu_s = 0.3,
+                  .mu_d = 0.3},
                  m_min, "hex2d disc-disc");
 
   const ClusterTemplate disc = ClusterTemplate::single();
@@ -54,7 +59,8 @@ Hex2dProblem build_hex2d(Hex2dVariant variant, long n_target, std::uint64_t seed
       const long id = j * h.nx + i;
       CounterRng rr(seed, static_cast<std::uint64_t>(id), RngPurpose::radius);
       const double x = (static_cast<double>(i) + 0.5 + 0.5 * static_cast<double>(j % 2)) * a;
-      p.add_body(disc, rr.uniform(r_min, r_max), rho, toner, x, (static_cast<double>(j) + 0.5) * dy, 0.0);
+      p.add_body(disc, rr.uniform(r_min, r_max), rho, toner, x, (static_cast<double>(j) + 0.5) * dy,
+                 0.0);
     }
   // Gaussian velocities; mass-weighted mean removed, each component scaled to exactly v_rms.
   for (long id = 0; id < n; ++id) {

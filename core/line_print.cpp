@@ -25,7 +25,8 @@ LinePrintResult run_line_print(const Config& c, std::uint64_t member, const Line
       sim.insert([&](ParticleStore& p) { inflow.add_slab(p); });
     recorder.observe(sim.particles(), sim.time());
     r.particle_steps += static_cast<double>(sim.particles().body_count());
-    if (hooks.progress && k % 20000 == 0) hooks.progress(static_cast<double>(k) / static_cast<double>(steps));
+    if (hooks.progress && k % 20000 == 0)
+      hooks.progress(static_cast<double>(k) / static_cast<double>(steps));
     if (hooks.snapshot && !snapped && sim.time() >= hooks.snapshot_time) {
       hooks.snapshot(sim.particles());
       snapped = true;

@@ -27,6 +27,7 @@ struct LinePrintHooks {
 };
 
 /// Runs member `member` (its own inflow stream).
-LinePrintResult run_line_print(const Config& c, std::uint64_t member, const LinePrintHooks& hooks = {});
+LinePrintResult run_line_print(const Config& c, std::uint64_t member,
+                               const LinePrintHooks& hooks = {});
 
 }  // namespace tonerdem

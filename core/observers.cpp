@@ -6,7 +6,8 @@ namespace tonerdem {
 
 DiagnosticsRecorder::DiagnosticsRecorder(io::Hdf5File& file)
     : series_(file, "/timeseries",
-              {"time", "kinetic_energy", "elastic_energy", "bodies", "pair_contacts", "boundary_contacts", "max_overlap"}) {}
+              {"time", "kinetic_energy", "elastic_energy", "bodies", "pair_contacts",
+               "boundary_contacts", "max_overlap"}) {}
 
 void DiagnosticsRecorder::record(const Simulation& sim) {
   const Diagnostics d = sim.diagnostics();
@@ -43,7 +44,10 @@ void SnapshotRecorder::record(const Simulation& sim) {
   file_.write(g + "/body_id", body_id);
   file_.set_attribute(g, "time", sim.time());
   file_.set_attribute(g, "step", static_cast<std::int64_t>(sim.step_count()));
-  snapshots_.push_back({sim.time(), g, n, {"radius", "angular_velocity", "sphere_id", "body_id"},
+  snapshots_.push_back({sim.time(),
+                        g,
+                        n,
+                        {"radius", "angular_velocity", "sphere_id", "body_id"},
                         {"velocity"},
                         {io::XdmfNumber::Float64, io::XdmfNumber::Float64, io::XdmfNumber::UInt32,
                          io::XdmfNumber::UInt32}});

@@ -7,9 +7,10 @@ namespace tonerdem {
 
 template <class F>
 void ParticleStore::for_each_body_column(F&& f) {
-  for (auto* c : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &mass, &inv_mass, &inv_inertia,
-                  &volume, &charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy,
-                  &path_resistance})
+  for (auto* c :
+       {&x,     &y,      &theta,     &vx,        &vy,          &omega,     &fx,
+        &fy,    &torque, &mass,      &inv_mass,  &inv_inertia, &volume,    &charge,
+        &mag_x, &mag_y,  &dipole_bx, &dipole_by, &dipole_fx,   &dipole_fy, &path_resistance})
     f(*c);
   for (auto* c : {&first_sphere, &sphere_count, &body_id}) f(*c);
   f(drum_exposed);
@@ -17,8 +18,8 @@ void ParticleStore::for_each_body_column(F&& f) {
 
 template <class F>
 void ParticleStore::for_each_sphere_column(F&& f) {
-  for (auto* c : {&sx, &sy, &svx, &svy, &somega, &radius, &offset_x, &offset_y, &sfx, &sfy, &storque,
-                  &rel_x, &rel_y})
+  for (auto* c : {&sx, &sy, &svx, &svy, &somega, &radius, &offset_x, &offset_y, &sfx, &sfy,
+                  &storque, &rel_x, &rel_y})
     f(*c);
   for (auto* c : {&sphere_id, &owner}) f(*c);
   f(material);
@@ -36,7 +37,8 @@ BodyIndex ParticleStore::add_body(const ClusterTemplate& t, double r, double rho
   inv_mass.push_back(1.0 / m.mass);
   inv_inertia.push_back(1.0 / m.inertia);
   volume.push_back(m.mass / rho);
-  for (auto* c : {&charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy}) c->push_back(0.0);
+  for (auto* c : {&charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy})
+    c->push_back(0.0);
   path_resistance.push_back(std::numeric_limits<double>::infinity());
   drum_exposed.push_back(0);
   first_sphere.push_back(static_cast<std::uint32_t>(sphere_total()));
@@ -76,28 +78,32 @@ std::vector<std::uint32_t> ParticleStore::permute_bodies(const std::vector<std::
   std::uint32_t next = 0;
   for (std::size_t b = 0; b < order.size(); ++b) {
     first_sphere[b] = next;
-    for (std::uint32_t k = 0; k < sphere_count[b]; ++k) owner[next + k] = static_cast<std::uint32_t>(b);
+    for (std::uint32_t k = 0; k < sphere_count[b]; ++k)
+      owner[next + k] = static_cast<std::uint32_t>(b);
     next += sphere_count[b];
   }
   return sphere_order;
 }
 
 kernels::BodyView ParticleStore::bodies() {
-  return {body_count(), x.data(), y.data(), theta.data(), vx.data(), vy.data(), omega.data(),
-          fx.data(), fy.data(), torque.data(), mass.data(), inv_mass.data(), inv_inertia.data(),
-          first_sphere.data(), sphere_count.data()};
+  return {
+      body_count(), x.data(),        y.data(),           theta.data(),        vx.data(),
+      vy.data(),    omega.data(),    fx.data(),          fy.data(),           torque.data(),
+      mass.data(),  inv_mass.data(), inv_inertia.data(), first_sphere.data(), sphere_count.data()};
 }
 
 kernels::SphereView ParticleStore::spheres() const {
-  return {sphere_total(), sx.data(), sy.data(), svx.data(), svy.data(), somega.data(),
-          radius.data(), sphere_id.data(), owner.data(), material.data()};
+  return {sphere_total(), sx.data(),     sy.data(),        svx.data(),   svy.data(),
+          somega.data(),  radius.data(), sphere_id.data(), owner.data(), material.data()};
 }
 
 kernels::SphereKinematics ParticleStore::kinematics() {
-  return {offset_x.data(), offset_y.data(), rel_x.data(), rel_y.data(), sx.data(), sy.data(),
-          svx.data(), svy.data(), somega.data()};
+  return {offset_x.data(), offset_y.data(), rel_x.data(), rel_y.data(), sx.data(),
+          sy.data(),       svx.data(),      svy.data(),   somega.data()};
 }
 
-kernels::SphereForces ParticleStore::sphere_forces() { return {sfx.data(), sfy.data(), storque.data()}; }
+kernels::SphereForces ParticleStore::sphere_forces() {
+  return {sfx.data(), sfy.data(), storque.data()};
+}
 
 }  // namespace tonerdem

@@ -20,7 +20,8 @@ class ParticleStore {
   std::vector<double> volume;  ///< sum of the sphere volumes (magnetization) [m^3]
   // Field state of the bodies (core/field_physics.hpp): charge and magnetic moment, and the
   // dipole field and force and the conducting-path resistance held between their updates.
-  std::vector<double> charge, mag_x, mag_y, dipole_bx, dipole_by, dipole_fx, dipole_fy, path_resistance;
+  std::vector<double> charge, mag_x, mag_y, dipole_bx, dipole_by, dipole_fx, dipole_fy,
+      path_resistance;
   std::vector<std::uint8_t> drum_exposed;  ///< faces the drum (screening), set with the paths
   // Spheres: world state (derived from the body), geometry, loads.
   std::vector<double> sx, sy, svx, svy, somega, radius, offset_x, offset_y, sfx, sfy, storque;

@@ -31,11 +31,13 @@ PrintPlan plan_print(const Config& c) {
   // The drum point at x = 0 at t_off reaches the recorder after record_x / v_d; then the tail.
   const double margin = 0.5 * p.line_length;
   if (p.drum_speed * p.track_on < margin)
-    throw InputError("print.line_start must be at least half the line's travel time, so the curve "
-                     "starts on drum that passed the nip after t = 0");
+    throw InputError(
+        "print.line_start must be at least half the line's travel time, so the curve "
+        "starts on drum that passed the nip after t = 0");
   p.duration = p.track_off + (margin + p.record_x) / p.drum_speed + pr.tail;
   p.curve_x0 = p.drum_speed * p.track_on - margin;
-  p.curve_bins = static_cast<std::size_t>(std::ceil((p.line_length + 2 * margin) / pr.coverage_bin));
+  p.curve_bins =
+      static_cast<std::size_t>(std::ceil((p.line_length + 2 * margin) / pr.coverage_bin));
   return p;
 }
 
@@ -60,7 +62,8 @@ void DrumInflow::fill(ParticleStore& p, double x_lo, double x_hi) {
   double extent = 1.0;
   for (std::size_t k = 0; k < shape.size(); ++k)
     extent = std::fmax(extent, 1.0 + std::hypot(shape.offset_x[k], shape.offset_y[k]));
-  const double r_min = t.radius_mean * (1.0 - t.radius_spread), r_max = t.radius_mean * (1.0 + t.radius_spread);
+  const double r_min = t.radius_mean * (1.0 - t.radius_spread),
+               r_max = t.radius_mean * (1.0 + t.radius_spread);
   const double thickness = c_.print.inflow_thickness;
   // Existing spheres that a new particle could touch.
   struct Disc {
@@ -71,7 +74,8 @@ void DrumInflow::fill(ParticleStore& p, double x_lo, double x_hi) {
     if (p.sx[s] > x_lo - 2 * extent * r_max && p.sx[s] < x_hi + 2 * extent * r_max)
       near.push_back({p.sx[s], p.sy[s], p.radius[s]});
   const double area = shape.size() * std::numbers::pi * t.radius_mean * t.radius_mean;
-  const auto count = static_cast<long>(std::lround(c_.print.inflow_packing * (x_hi - x_lo) * thickness / area));
+  const auto count =
+      static_cast<long>(std::lround(c_.print.inflow_packing * (x_hi - x_lo) * thickness / area));
   const double omega_d = c_.rollers.drum_surface_speed / c_.rollers.drum_radius;
   const double cy = c_.rollers.gap + c_.rollers.drum_radius;
   CounterRng rng(c_.simulation.seed, (member_ << 32) ^ streams_++, RngPurpose::placement);
@@ -79,8 +83,10 @@ void DrumInflow::fill(ParticleStore& p, double x_lo, double x_hi) {
   for (long placed = 0, attempts = 0; placed < count && attempts < 200 * count; ++attempts) {
     const double r = rng.uniform(r_min, r_max), angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
     const double x = rng.uniform(x_lo, x_hi);
-    const double top = drum_bottom(c_, x) - extent * r, bottom = drum_bottom(c_, x) - thickness + extent * r;
-    if (top <= bottom) throw InputError("print.inflow_thickness is thinner than one toner particle");
+    const double top = drum_bottom(c_, x) - extent * r,
+                 bottom = drum_bottom(c_, x) - thickness + extent * r;
+    if (top <= bottom)
+      throw InputError("print.inflow_thickness is thinner than one toner particle");
     const double y = rng.uniform(bottom, top);
     const double co = std::cos(angle), si = std::sin(angle);
     bool free = true;
@@ -93,7 +99,8 @@ void DrumInflow::fill(ParticleStore& p, double x_lo, double x_hi) {
     }
     if (!free) continue;
     for (std::size_t k = 0; k < shape.size(); ++k) near.push_back({xs[k], ys[k], r});
-    const std::size_t b = static_cast<std::size_t>(p.add_body(shape, r, t.density, toner, x, y, angle));
+    const std::size_t b =
+        static_cast<std::size_t>(p.add_body(shape, r, t.density, toner, x, y, angle));
     p.vx[b] = -omega_d * (y - cy);  // moving with the drum surface: omega z x (x - c)
     p.vy[b] = omega_d * x;
     p.omega[b] = omega_d;

@@ -1,8 +1,8 @@
 #pragma once
 // The DI-unit nip printing a line (docs/PHYSICS.md §9): toner enters on the DI-drum as a layer of
-// given thickness and packing moving with the drum surface, the magnet in the imaging roller pulls it
-// across the gap, the track is on voltage while the line is printed, and a recorder downstream of
-// the nip records which stretches of the drum leave it covered with toner.
+// given thickness and packing moving with the drum surface, the magnet in the imaging roller pulls
+// it across the gap, the track is on voltage while the line is printed, and a recorder downstream
+// of the nip records which stretches of the drum leave it covered with toner.
 #include <cstdint>
 #include <vector>
 
@@ -14,11 +14,11 @@ namespace tonerdem {
 
 /// Times and places of one line print, derived from the configuration.
 struct PrintPlan {
-  double drum_speed = 0.0;             ///< v_d [m/s]
+  double drum_speed = 0.0;                 ///< v_d [m/s]
   double track_on = 0.0, track_off = 0.0;  ///< [s]
-  double line_length = 0.0;            ///< pixels * 25.4 mm / dpi [m]
-  double record_x = 0.0;               ///< [m]
-  double duration = 0.0;               ///< until the line's end and a tail passed the recorder [s]
+  double line_length = 0.0;                ///< pixels * 25.4 mm / dpi [m]
+  double record_x = 0.0;                   ///< [m]
+  double duration = 0.0;  ///< until the line's end and a tail passed the recorder [s]
   /// Drum positions p = v_d t - x of the coverage curve: the line spans [v_d t_on, v_d t_off)
   /// plus a margin of half a line length on either side.
   double curve_x0 = 0.0;

@@ -20,7 +20,8 @@ enum class RngPurpose : std::uint64_t {
 class CounterRng {
  public:
   CounterRng(std::uint64_t seed, std::uint64_t stream, RngPurpose purpose)
-      : key_(mix(mix(seed ^ 0x9E3779B97F4A7C15ull) ^ stream) ^ static_cast<std::uint64_t>(purpose)) {}
+      : key_(mix(mix(seed ^ 0x9E3779B97F4A7C15ull) ^ stream) ^
+             static_cast<std::uint64_t>(purpose)) {}
 
   std::uint64_t next_u64() { return mix(key_ + 0x9E3779B97F4A7C15ull * ++counter_); }
   /// Uniform in [0, 1) with 53 random bits.

@@ -62,10 +62,11 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && (now - last_report > std::chrono::seconds(2) || k == steps)) {
       const double el = std::chrono::duration<double>(now - t0).count();
-      std::fprintf(stderr, "\r[run] %5.1f%%  t = %.3g s  ETA %.0f s  %.3g particle-steps/s  %zu particles ",
+      std::fprintf(stderr,
+                   "\r[run] %5.1f%%  t = %.3g s  ETA %.0f s  %.3g particle-steps/s  %zu particles ",
                    100.0 * static_cast<double>(k) / static_cast<double>(steps), sim.time(),
-                   el * static_cast<double>(steps - k) / static_cast<double>(k), particle_steps / el,
-                   sim.particles().body_count());
+                   el * static_cast<double>(steps - k) / static_cast<double>(k),
+                   particle_steps / el, sim.particles().body_count());
       last_report = now;
     }
   }

@@ -41,7 +41,9 @@ class Placer {
     double x, y, r;
   };
   long cell_index(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static long long key(long i, long j) { return (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL); }
+  static long long key(long i, long j) {
+    return (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+  }
   double cell_;
   std::unordered_map<long long, std::vector<Disc>> grid_;
 };
@@ -64,11 +66,19 @@ SimulationSetup nip_setup(const Config& c) {
   const RollersConfig& rc = c.rollers;
   SimulationSetup setup;
   // Imaging roller: centre below the nip, top at y = 0, turning clockwise so its top moves +x.
-  setup.rollers.push_back({0.0, -rc.imaging_radius, rc.imaging_radius,
-                           -rc.imaging_surface_speed / rc.imaging_radius, imaging_roller, {}});
+  setup.rollers.push_back({0.0,
+                           -rc.imaging_radius,
+                           rc.imaging_radius,
+                           -rc.imaging_surface_speed / rc.imaging_radius,
+                           imaging_roller,
+                           {}});
   // DI-drum: bottom at y = gap, turning counter-clockwise so its bottom moves +x.
-  setup.rollers.push_back({0.0, rc.gap + rc.drum_radius, rc.drum_radius,
-                           rc.drum_surface_speed / rc.drum_radius, drum, {}});
+  setup.rollers.push_back({0.0,
+                           rc.gap + rc.drum_radius,
+                           rc.drum_radius,
+                           rc.drum_surface_speed / rc.drum_radius,
+                           drum,
+                           {}});
   setup.gx = c.domain.gravity[0];
   setup.gy = c.domain.gravity[1];
   setup.dt = c.simulation.dt;
@@ -105,10 +115,12 @@ Scenario build_settling_scenario(const Config& c) {
     const double reach = r * extent;
     for (;;) {
       if (++attempts > attempts_max)
-        throw InputError("cannot place " + std::to_string(tc.count) + " toner particles in the fill region (placed " +
-                         std::to_string(i) + "): lower toner.count or raise toner.fill_height / domain.width");
+        throw InputError("cannot place " + std::to_string(tc.count) +
+                         " toner particles in the fill region (placed " + std::to_string(i) +
+                         "): lower toner.count or raise toner.fill_height / domain.width");
       const double x = rng.uniform(-half + reach, half - reach);
-      const double surface = -rc.imaging_radius + std::sqrt(rc.imaging_radius * rc.imaging_radius - x * x);
+      const double surface =
+          -rc.imaging_radius + std::sqrt(rc.imaging_radius * rc.imaging_radius - x * x);
       const double y = rng.uniform(surface + reach, tc.fill_height - reach);
       const double co = std::cos(angle), si = std::sin(angle);
       for (std::size_t k = 0; k < shape.size(); ++k) {

@@ -104,7 +104,8 @@ void Simulation::compute_loads(double t_loads, double history_dt) {
   kernels::PairState ps = contacts_.pair_state();
   kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps);
   const kernels::SphereForces f = p_.sphere_forces();
-  kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(), ps, f);
+  kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(), ps,
+                              f);
   if (!setup_.walls.empty() || !rollers_.empty())
     kernels::add_boundary_forces(s, setup_.walls.data(), static_cast<int>(setup_.walls.size()),
                                  rollers_.data(), static_cast<int>(rollers_.size()), laws,
@@ -121,8 +122,8 @@ Diagnostics Simulation::diagnostics() const {
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
     return 0.5 * p_.mass[i] * v2 + 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
   });
-  const kernels::ContactEnergy ce =
-      contacts_.contact_energy(p_.spheres(), setup_.box, setup_.laws.view(), setup_.walls, rollers_);
+  const kernels::ContactEnergy ce = contacts_.contact_energy(
+      p_.spheres(), setup_.box, setup_.laws.view(), setup_.walls, rollers_);
   d.elastic_energy = ce.elastic;
   d.max_overlap = ce.max_overlap;
   d.pair_contacts = contacts_.touching_pairs();

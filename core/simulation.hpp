@@ -19,7 +19,7 @@ namespace tonerdem {
 
 struct RollerSpec {
   double cx = 0.0, cy = 0.0, radius = 0.0;
-  double omega = 0.0;           ///< angular velocity [rad/s], counter-clockwise positive
+  double omega = 0.0;  ///< angular velocity [rad/s], counter-clockwise positive
   std::uint8_t material = 0;
   std::vector<double> profile;  ///< radial surface profile over one turn [m] (empty: smooth)
 };
@@ -32,8 +32,8 @@ struct SimulationSetup {
   double gx = 0.0, gy = 0.0;  ///< body acceleration [m/s^2]
   double dt = 0.0;
   kernels::Integrator integrator = kernels::Integrator::velocity_verlet;
-  double skin = 0.0;          ///< Verlet skin [m]; rebuild when a sphere moved more than skin/2
-  int rebuild_every = 0;      ///< additionally rebuild every N steps (0: displacement rule only)
+  double skin = 0.0;      ///< Verlet skin [m]; rebuild when a sphere moved more than skin/2
+  int rebuild_every = 0;  ///< additionally rebuild every N steps (0: displacement rule only)
   /// Bodies whose centre leaves [first, second] in x are removed (outflow); none if empty.
   std::optional<std::pair<double, double>> keep_x;
   /// Magnetic, electric and charge physics on the bodies; none: contacts and body force only.
@@ -42,12 +42,12 @@ struct SimulationSetup {
 
 struct Diagnostics {
   double time = 0.0;
-  double kinetic_energy = 0.0;     ///< translational + rotational [J]
-  double elastic_energy = 0.0;     ///< stored in the normal and tangential springs [J]
+  double kinetic_energy = 0.0;  ///< translational + rotational [J]
+  double elastic_energy = 0.0;  ///< stored in the normal and tangential springs [J]
   std::size_t bodies = 0;
   std::size_t pair_contacts = 0;
   std::size_t boundary_contacts = 0;
-  double max_overlap = 0.0;        ///< [m]
+  double max_overlap = 0.0;  ///< [m]
 };
 
 class Simulation {

@@ -16,7 +16,8 @@ Scenario build_toner_layer(const Config& c, long n_target, bool fields) {
   const TonerConfig& t = c.toner;
   const ClusterTemplate shape = ClusterTemplate::from_config(t.cluster, t.centre_distance_ratio);
   double half_length = 1.0;  // particle half-extent along the body axis, in sphere radii
-  for (std::size_t k = 0; k < shape.size(); ++k) half_length = std::fmax(half_length, 1.0 + std::fabs(shape.offset_x[k]));
+  for (std::size_t k = 0; k < shape.size(); ++k)
+    half_length = std::fmax(half_length, 1.0 + std::fabs(shape.offset_x[k]));
   const double r = t.radius_mean;
   const double pitch_x = 2.0 * half_length * r * 0.98, pitch_y = 2.0 * r * 0.98;  // 2% overlap
   const long per_row = std::max(2L, n_target / rows);
@@ -37,7 +38,8 @@ Scenario build_toner_layer(const Config& c, long n_target, bool fields) {
     for (long i = 0; i < per_row; ++i) {
       const long id = j * per_row + i;
       CounterRng rng(c.simulation.seed, static_cast<std::uint64_t>(id), RngPurpose::velocity);
-      const double x = -0.5 * width + (static_cast<double>(i) + 0.5 * static_cast<double>(j % 2)) * pitch_x;
+      const double x =
+          -0.5 * width + (static_cast<double>(i) + 0.5 * static_cast<double>(j % 2)) * pitch_x;
       const double y = (static_cast<double>(j) + 0.5) * pitch_y;
       const BodyIndex b = s.particles.add_body(shape, r, t.density, toner, x, y, 0.0);
       s.particles.vx[static_cast<std::size_t>(b)] = 0.01 * rng.normal();

@@ -54,8 +54,8 @@ NormalConstants calibrate_normal(double restitution, double contact_time, double
   const double L = -std::log(restitution);
   const double t = contact_time;
   if (L < 2.0) {
-    const double u = bisect_increasing([](double v) { return std::tan(v) * (pi - 2.0 * v); }, L,
-                                       0.0, 0.5 * pi);
+    const double u =
+        bisect_increasing([](double v) { return std::tan(v) * (pi - 2.0 * v); }, L, 0.0, 0.5 * pi);
     const double wd = (pi - 2.0 * u) / t;
     const double beta = std::tan(u) * wd;
     return {m_eff * (wd * wd + beta * beta), 2.0 * m_eff * beta};
@@ -64,8 +64,8 @@ NormalConstants calibrate_normal(double restitution, double contact_time, double
     const double beta = 2.0 / t;
     return {m_eff * beta * beta, 2.0 * m_eff * beta};
   }
-  const double y = bisect_increasing([](double v) { return 2.0 * std::atanh(v) / v; }, L,
-                                     1e-300, 1.0);
+  const double y =
+      bisect_increasing([](double v) { return 2.0 * std::atanh(v) / v; }, L, 1e-300, 1.0);
   const double s = 2.0 * std::atanh(y) / t;
   const double beta = s / y;
   return {m_eff * (beta * beta - s * s), 2.0 * m_eff * beta};

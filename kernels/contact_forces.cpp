@@ -7,9 +7,11 @@ namespace tonerdem::kernels {
 
 namespace {
 
-/// The pair loop; `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one).
+/// The pair loop; `law_of(a, b)` picks the material pair's law (hoisted when all spheres share
+/// one).
 template <class LawOf>
-void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt, PairState& st) {
+void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
+               PairState& st) {
   const std::size_t n = st.n;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
@@ -34,7 +36,8 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
     const double r_star = s.radius[a] * s.radius[b] / sum_r;
     const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
     // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
-    st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s, -l_b * f.f_s};
+    st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s,
+                    -l_b * f.f_s};
     st.touching[k] = 1;
   }
 }
@@ -47,11 +50,15 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
   for (std::size_t i = 1; i < s.n && uniform; ++i) uniform = s.material[i] == s.material[0];
   if (uniform && s.n > 0) {
     const ContactLaw law = laws(s.material[0], s.material[0]);
-    pair_loop(s, box, [&law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
+    pair_loop(
+        s, box, [&law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
   } else {
-    pair_loop(s, box, [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
-      return laws(s.material[a], s.material[b]);
-    }, dt, st);
+    pair_loop(
+        s, box,
+        [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
+          return laws(s.material[a], s.material[b]);
+        },
+        dt, st);
   }
 }
 

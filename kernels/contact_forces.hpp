@@ -31,7 +31,7 @@ struct PairResult {
 struct PairState {
   std::size_t n = 0;
   const SpherePair* pairs = nullptr;
-  double* __restrict eta = nullptr;        ///< tangential spring (history) [m]
+  double* __restrict eta = nullptr;  ///< tangential spring (history) [m]
   std::uint8_t* __restrict touching = nullptr;
   PairResult* __restrict result = nullptr;
 };
@@ -72,7 +72,8 @@ struct Roller {
   std::uint8_t material = 0;
 };
 
-/// Boundary contact state: one history column of n spheres per boundary (walls first, then rollers).
+/// Boundary contact state: one history column of n spheres per boundary (walls first, then
+/// rollers).
 struct BoundaryState {
   double* __restrict eta = nullptr;
   std::uint8_t* __restrict touching = nullptr;

@@ -35,9 +35,9 @@ struct ContactLaw {
   double mu_s = 0.0;     ///< static friction coefficient [-]
   double mu_d = 0.0;     ///< kinetic friction coefficient [-]
   AdhesionModel adhesion = AdhesionModel::none;
-  double hamaker = 0.0;     ///< Hamaker constant A [J]
-  double z0 = 0.0;          ///< minimum separation of the surface model [m]
-  double pull_off = 0.0;    ///< gap z_c beyond which an adhesive contact ends [m]
+  double hamaker = 0.0;   ///< Hamaker constant A [J]
+  double z0 = 0.0;        ///< minimum separation of the surface model [m]
+  double pull_off = 0.0;  ///< gap z_c beyond which an adhesive contact ends [m]
 
   /// Largest gap at which the pair still interacts (0 without adhesion).
   double reach() const { return adhesion == AdhesionModel::none ? 0.0 : pull_off; }

@@ -43,8 +43,10 @@ struct Axis {
     int n = 0;
     for (int d = -1; d <= 1; ++d) {
       int j = i + d;
-      if (periodic) j = (j % cells + cells) % cells;
-      else if (j < 0 || j >= cells) continue;
+      if (periodic)
+        j = (j % cells + cells) % cells;
+      else if (j < 0 || j >= cells)
+        continue;
       if (std::find(out, out + n, j) == out + n) out[n++] = j;
     }
     return n;
@@ -96,7 +98,8 @@ void find_pairs(const SphereView& s, const PeriodicBox& box, double skin, Neighb
   for (std::size_t c = 0; c < n_cells; ++c) w.cell_start[c + 1] += w.cell_start[c];
   w.cell_items.resize(n);
   w.counts.assign(w.cell_start.begin(), w.cell_start.end() - 1);  // fill cursors
-  for (std::size_t i = 0; i < n; ++i) w.cell_items[w.counts[w.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    w.cell_items[w.counts[w.cell_of[i]]++] = static_cast<std::uint32_t>(i);
 
   // Two passes over the spheres (count, then fill at prefix offsets): parallel and race-free.
   const auto visit = [&](std::uint32_t a, auto&& emit) {

@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour search: uniform cell grid + Verlet pair list with a skin (O(N)).
-// A pair (a, b) is listed when the surfaces are closer than the skin, |x_a - x_b| < R_a + R_b + skin,
-// the spheres belong to different bodies, and id[a] < id[b]. The list comes sorted by the key
+// A pair (a, b) is listed when the surfaces are closer than the skin, |x_a - x_b| < R_a + R_b +
+// skin, the spheres belong to different bodies, and id[a] < id[b]. The list comes sorted by the key
 // (id[a], id[b]), so its order depends neither on storage order nor on the thread count.
 #include <cstdint>
 #include <vector>

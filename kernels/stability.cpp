@@ -14,7 +14,8 @@ double stability_limit(Integrator integrator, double k, double gamma, double m) 
 }
 
 double amplification_radius(Integrator integrator, double k, double gamma, double m, double dt) {
-  // One step maps the state (x, v) linearly: the 2x2 matrix A, eigenvalues from trace and determinant.
+  // One step maps the state (x, v) linearly: the 2x2 matrix A, eigenvalues from trace and
+  // determinant.
   const double w = k / m, c = gamma / m, h = dt;
   double a11, a12, a21, a22;
   if (integrator == Integrator::velocity_verlet) {

@@ -15,7 +15,8 @@ enum class Integrator { velocity_verlet, newmark_explicit };
 /// Largest stable time step (exclusive bound) for the oscillator (k, gamma, m). 0 if none.
 double stability_limit(Integrator integrator, double k, double gamma, double m);
 
-/// Spectral radius of the integrator's one-step amplification matrix (independent check of the limit).
+/// Spectral radius of the integrator's one-step amplification matrix (independent check of the
+/// limit).
 double amplification_radius(Integrator integrator, double k, double gamma, double m, double dt);
 
 }  // namespace tonerdem::kernels

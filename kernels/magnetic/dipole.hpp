@@ -33,7 +33,8 @@ struct FieldGradient {
 
 // Definitions are inline: the dipole sums evaluate them ~10^8 times per second.
 
-inline constexpr double kDipolePrefactor = 1e-7;  ///< mu0 / (4 pi) [H/m], exact with the classical mu0
+inline constexpr double kDipolePrefactor =
+    1e-7;  ///< mu0 / (4 pi) [H/m], exact with the classical mu0
 
 /// Field [T] of dipole m [A m^2] at offset r = x - x_j [m], in 3-D (eq. 5.23):
 ///   B = mu0/(4 pi) (3 r (m.r)/|r|^5 - m/|r|^3).

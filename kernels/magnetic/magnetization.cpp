@@ -102,7 +102,8 @@ double secant_susceptibility(const MagnetizationParams& p, double h) {
 }
 
 Vec2 magnetic_moment(const MagnetizationParams& p, Vec2 b, double volume) {
-  const double h = std::sqrt(b.x * b.x + b.y * b.y) / kMu0;  // |B| < 1e150: no overflow guard needed
+  const double h =
+      std::sqrt(b.x * b.x + b.y * b.y) / kMu0;  // |B| < 1e150: no overflow guard needed
   const double k = secant_susceptibility(p, h) * volume / kMu0;
   return {k * b.x, k * b.y};
 }

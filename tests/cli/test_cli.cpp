@@ -35,8 +35,9 @@ Result cli(const std::string& args) {
 /// A scratch directory removed at the end of the test.
 struct TempDir {
   fs::path path;
-  TempDir() : path(fs::temp_directory_path() / ("tonerdem_cli_" + std::to_string(::getpid()) + "_" +
-                                                std::to_string(reinterpret_cast<std::uintptr_t>(this)))) {
+  TempDir()
+      : path(fs::temp_directory_path() / ("tonerdem_cli_" + std::to_string(::getpid()) + "_" +
+                                          std::to_string(reinterpret_cast<std::uintptr_t>(this)))) {
     fs::create_directories(path);
   }
   ~TempDir() { fs::remove_all(path); }
@@ -63,7 +64,8 @@ TEST_CASE("tonerdem config prints the complete default that loads back to the de
   CHECK(tonerdem::to_toml(c) == tonerdem::to_toml(tonerdem::Config{}));
 }
 
-TEST_CASE("bad configuration: exit status 2, one line naming the problem, nothing written", "[cli]") {
+TEST_CASE("bad configuration: exit status 2, one line naming the problem, nothing written",
+          "[cli]") {
   TempDir d;
   const std::string out = d.file("out.h5");
   const auto [text, expected] = GENERATE(table<std::string, std::string>({
@@ -85,9 +87,10 @@ TEST_CASE("bad configuration: exit status 2, one line naming the problem, nothin
 TEST_CASE("tonerdem run writes the HDF5 result with provenance, time series, snapshots, XDMF",
           "[cli]") {
   TempDir d;
-  const std::string cfg = d.file("short.toml",
-                                 "[simulation]\nduration = 2e-6\n[toner]\ncount = 30\n"
-                                 "[output]\nsnapshot_interval = 1e-6\ntimeseries_interval = 1e-7\n");
+  const std::string cfg =
+      d.file("short.toml",
+             "[simulation]\nduration = 2e-6\n[toner]\ncount = 30\n"
+             "[output]\nsnapshot_interval = 1e-6\ntimeseries_interval = 1e-7\n");
   const std::string out = d.file("run.h5");
   const Result r = cli("run --quiet --threads 2 --config " + cfg + " --output " + out);
   INFO(r.output);
@@ -104,15 +107,17 @@ TEST_CASE("tonerdem run writes the HDF5 result with provenance, time series, sna
 }
 
 TEST_CASE("tonerdem collide: JSON contract and refusal of an unstable time step", "[cli]") {
-  const Result ok = cli("collide --en 0.5 --tn 1e-7 --radius 4e-6 --density 1700 --speed 0.1 --json");
+  const Result ok =
+      cli("collide --en 0.5 --tn 1e-7 --radius 4e-6 --density 1700 --speed 0.1 --json");
   REQUIRE(ok.status == 0);
   CHECK(json_number(ok.output, "e_n_measured") == Approx(0.5).epsilon(0.01));
   CHECK(json_number(ok.output, "t_n_measured") == Approx(1e-7).epsilon(0.01));
   for (const char* key : {"k", "gamma", "dt"}) CHECK(json_number(ok.output, key) > 0.0);
 
-  const Result bad = cli(
-      "collide --en 0.9 --tn 1e-7 --radius 4e-6 --density 1700 --speed 0.1 --wall --integrator newmark "
-      "--dt 1e-8 --json");
+  const Result bad =
+      cli("collide --en 0.9 --tn 1e-7 --radius 4e-6 --density 1700 --speed 0.1 --wall --integrator "
+          "newmark "
+          "--dt 1e-8 --json");
   CHECK(bad.status == 2);
   CHECK(bad.output.find("stability limit") != std::string::npos);
 }
@@ -120,7 +125,8 @@ TEST_CASE("tonerdem collide: JSON contract and refusal of an unstable time step"
 TEST_CASE("tonerdem bench hex2d prints the one-line contract", "[cli]") {
   const Result r = cli("bench hex2d --variant dense --n 400 --steps 20 --warmup 5 --threads 1");
   REQUIRE(r.status == 0);
-  const std::regex line(R"(hex2d N=400 threads=1 steps=20 particle_steps_per_s=[0-9.e+]+ contacts_per_particle=([0-9.]+))");
+  const std::regex line(
+      R"(hex2d N=400 threads=1 steps=20 particle_steps_per_s=[0-9.e+]+ contacts_per_particle=([0-9.]+))");
   std::smatch m;
   REQUIRE(std::regex_search(r.output, m, line));
   CHECK(std::stod(m[1]) == Approx(6.0).margin(0.5));  // dense: every lattice neighbour overlaps
@@ -131,7 +137,8 @@ TEST_CASE("tonerdem forces: sphere-plane and dipole-pair JSON contracts", "[cli]
   REQUIRE(sp.status == 0);
   const double f = json_number(sp.output, "force_N"), ft = json_number(sp.output, "force_table_N");
   CHECK(ft == Approx(f).epsilon(1e-4));
-  // Between the near-contact limit pi eps0 V^2 R / d and the far limit (f is in between for d/R = 0.1).
+  // Between the near-contact limit pi eps0 V^2 R / d and the far limit (f is in between for d/R =
+  // 0.1).
   const double eps0 = 8.8541878128e-12, near = M_PI * eps0 * 1600 * 4e-6 / 4e-7;
   CHECK(f < near);
   CHECK(f > M_PI * eps0 * 1600 * 16e-12 / (4.4e-6 * 4.4e-6));
@@ -140,7 +147,8 @@ TEST_CASE("tonerdem forces: sphere-plane and dipole-pair JSON contracts", "[cli]
   const Result dp = cli("forces dipole-pair --m1=-1e-13,0 --m2=-1e-13,0 --r=-1e-5,0 --json");
   REQUIRE(dp.status == 0);
   const double expected = 6e-7 * 1e-26 / 1e-20;
-  CHECK(json_number(dp.output, "fx_N") == Approx(expected).epsilon(1e-12));  // dipole 1 at x<0 pulled to +x
+  CHECK(json_number(dp.output, "fx_N") ==
+        Approx(expected).epsilon(1e-12));  // dipole 1 at x<0 pulled to +x
   CHECK(std::fabs(json_number(dp.output, "fy_N")) < 1e-12 * expected);
 
   CHECK(cli("forces sphere-plane --radius -1 --gap 1e-7 --voltage 40 --json").status == 2);

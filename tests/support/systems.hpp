@@ -10,13 +10,13 @@
 namespace tonerdem::testing {
 
 struct GasOptions {
-  int count = 24;               ///< bodies
+  int count = 24;  ///< bodies
   double radius = 4e-6;
-  double spacing = 20e-6;       ///< lattice spacing of the initial placement (> cluster size 18 um)
-  double speed = 0.5;           ///< velocity scale [m/s]
-  double spin = 1e5;            ///< angular velocity scale [rad/s]
+  double spacing = 20e-6;  ///< lattice spacing of the initial placement (> cluster size 18 um)
+  double speed = 0.5;      ///< velocity scale [m/s]
+  double spin = 1e5;       ///< angular velocity scale [rad/s]
   bool periodic = true;
-  ContactConfig contact;        ///< toner-toner contact law
+  ContactConfig contact;  ///< toner-toner contact law
   std::uint64_t seed = 7;
 };
 

@@ -1,9 +1,9 @@
 // The cell/Verlet list against the O(N^2) reference on random configurations.
 #include <catch2/catch.hpp>
 
-#include "core/rng.hpp"
 #include "core/contact_laws.hpp"
 #include "core/particle_store.hpp"
+#include "core/rng.hpp"
 #include "kernels/neighbor_list.hpp"
 
 using namespace tonerdem;
@@ -14,7 +14,8 @@ ParticleStore random_spheres(int n, double lx, double ly, std::uint64_t seed, bo
   ParticleStore p;
   for (int i = 0; i < n; ++i) {
     CounterRng r(seed, static_cast<std::uint64_t>(i), RngPurpose::placement);
-    const ClusterTemplate t = clusters && i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
+    const ClusterTemplate t =
+        clusters && i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
     p.add_body(t, r.uniform(2e-6, 5e-6), 1700.0, toner, r.uniform(0.0, lx), r.uniform(0.0, ly),
                r.uniform(0.0, 6.3));
   }

@@ -32,13 +32,16 @@ TEST_CASE("adhesion force: surface and centre-distance forms of eq. 4.1", "[adhe
   const auto centres = adhesive_law(kernels::AdhesionModel::centre_distance);
   const double r_star = r / 2.0;  // two equal spheres
   // In contact the surface form saturates at z0; beyond it falls as 1/gap^2 up to the pull-off gap.
-  CHECK(kernels::adhesion_force(surface, 1e-9, 2 * r, r_star) == Approx(A * r_star / (12 * z0 * z0)));
-  CHECK(kernels::adhesion_force(surface, -10e-9, 2 * r, r_star) == Approx(A * r_star / (12 * 1e-16)));
+  CHECK(kernels::adhesion_force(surface, 1e-9, 2 * r, r_star) ==
+        Approx(A * r_star / (12 * z0 * z0)));
+  CHECK(kernels::adhesion_force(surface, -10e-9, 2 * r, r_star) ==
+        Approx(A * r_star / (12 * 1e-16)));
   CHECK(kernels::adhesion_force(surface, -z_c, 2 * r, r_star) == 0.0);
   // The paper's reading (d = centre distance) is weaker by (z0 / 2r)^2 ~ 2.5e-9 at contact.
   const double f_paper = kernels::adhesion_force(centres, 0.0, 2 * r, r_star);
   CHECK(f_paper == Approx(A * r_star / (12 * 4 * r * r)));
-  CHECK(f_paper / kernels::adhesion_force(surface, 0.0, 2 * r, r_star) == Approx(z0 * z0 / (4 * r * r)));
+  CHECK(f_paper / kernels::adhesion_force(surface, 0.0, 2 * r, r_star) ==
+        Approx(z0 * z0 / (4 * r * r)));
 }
 
 TEST_CASE("adhesive contacts keep their tangential history up to the pull-off gap", "[adhesion]") {
@@ -59,7 +62,8 @@ TEST_CASE("adhesive contacts keep their tangential history up to the pull-off ga
     INFO("gap " << gap);
     CHECK(static_cast<bool>(touching) == (gap < z_c));
     CHECK((eta != 0.0) == (gap < z_c));
-    if (gap < z_c) CHECK(result.fx == Approx(A * r / 2 / (12 * gap * gap)));  // a pulled towards b (+x)
+    if (gap < z_c)
+      CHECK(result.fx == Approx(A * r / 2 / (12 * gap * gap)));  // a pulled towards b (+x)
   }
 }
 

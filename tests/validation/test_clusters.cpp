@@ -37,7 +37,9 @@ TEST_CASE("elastic frictionless clusters conserve energy within the integrator e
   double drift_prev = 0.0;
   for (double dt : {4e-9, 2e-9}) {
     Simulation sim = testing::make_cluster_gas(o, dt);
-    const auto energy = [&] { return sim.diagnostics().kinetic_energy + sim.diagnostics().elastic_energy; };
+    const auto energy = [&] {
+      return sim.diagnostics().kinetic_energy + sim.diagnostics().elastic_energy;
+    };
     const double e0 = energy();
     sim.run(static_cast<std::uint64_t>(4e-5 / dt));  // a few collisions per particle
     // Kinetic + elastic energy, sampled every 10 steps, also in the middle of contacts.

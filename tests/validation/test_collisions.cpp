@@ -9,7 +9,8 @@
 
 using namespace tonerdem;
 
-TEST_CASE("calibration inverts the collision outcome of the force-zero contact end", "[collision]") {
+TEST_CASE("calibration inverts the collision outcome of the force-zero contact end",
+          "[collision]") {
   for (double e : {0.01, 0.1, std::exp(-2.0), 0.2, 0.3, 0.5, 0.9, 0.999, 1.0}) {
     const auto c = kernels::calibrate_normal(e, 1e-7, 2e-13);
     const auto o = kernels::predict_collision(c.k, c.gamma, 2e-13);
@@ -18,8 +19,10 @@ TEST_CASE("calibration inverts the collision outcome of the force-zero contact e
   }
 }
 
-TEST_CASE("the force-zero contact ends earlier than the overlap-zero end of eq. 3.16", "[collision]") {
-  // With the same k and gamma, the classical result (xi back to 0) is t = pi/wd, e = exp(-beta pi/wd).
+TEST_CASE("the force-zero contact ends earlier than the overlap-zero end of eq. 3.16",
+          "[collision]") {
+  // With the same k and gamma, the classical result (xi back to 0) is t = pi/wd, e = exp(-beta
+  // pi/wd).
   const double m = 2e-13, k = 200.0, gamma = 3e-6;
   const double beta = gamma / (2 * m), wd = std::sqrt(k / m - beta * beta);
   const auto o = kernels::predict_collision(k, gamma, m);
@@ -32,7 +35,8 @@ TEST_CASE("the force-zero contact ends earlier than the overlap-zero end of eq. 
 }
 
 TEST_CASE("measured e_n and t_n within 1% of the requested values", "[collision]") {
-  const auto integrator = GENERATE(IntegratorKind::velocity_verlet, IntegratorKind::newmark_explicit);
+  const auto integrator =
+      GENERATE(IntegratorKind::velocity_verlet, IntegratorKind::newmark_explicit);
   const bool wall = GENERATE(false, true);
   const double e = GENERATE(0.3, 0.5, 0.9);
   CollisionRequest q;
@@ -44,7 +48,8 @@ TEST_CASE("measured e_n and t_n within 1% of the requested values", "[collision]
   q.wall = wall;
   q.integrator = integrator;
   const CollisionResult r = run_collision(q);
-  INFO("integrator " << static_cast<int>(integrator) << " wall " << wall << " e " << e << " dt " << r.dt);
+  INFO("integrator " << static_cast<int>(integrator) << " wall " << wall << " e " << e << " dt "
+                     << r.dt);
   CHECK(std::fabs(r.e_n_measured / e - 1.0) < 0.01);
   CHECK(std::fabs(r.t_n_measured / q.contact_time - 1.0) < 0.01);
 }

@@ -48,7 +48,8 @@ Trajectory run_hex2d(const Variant& v, std::uint64_t steps) {
   if (v.shuffled) shuffle_storage(h.particles);
   Simulation sim(std::move(h.particles), std::move(h.setup));
   sim.run(steps);
-  if (v.rebuild_every > 0) REQUIRE(sim.rebuild_count() >= steps / static_cast<std::uint64_t>(v.rebuild_every));
+  if (v.rebuild_every > 0)
+    REQUIRE(sim.rebuild_count() >= steps / static_cast<std::uint64_t>(v.rebuild_every));
   return state_by_id(sim.particles());
 }
 
@@ -78,9 +79,10 @@ TEST_CASE("hex2d trajectories are bitwise identical across rebuilds, storage ord
   CHECK(run_hex2d({7, true, 2}, 3000) == reference);
 }
 
-TEST_CASE("clustered-particle trajectories are bitwise identical across rebuilds, storage order, "
-          "threads",
-          "[determinism]") {
+TEST_CASE(
+    "clustered-particle trajectories are bitwise identical across rebuilds, storage order, "
+    "threads",
+    "[determinism]") {
   const Trajectory reference = run_gas({}, 5000);
   CHECK(run_gas({1, false, 1}, 5000) == reference);
   CHECK(run_gas({20, false, 1}, 5000) == reference);

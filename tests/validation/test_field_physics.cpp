@@ -61,7 +61,8 @@ TEST_CASE("a particle on the grounded roller charges with tau = R_ti C_id, then 
   for (int k = 0; k < 20000 && !reached_drum; ++k) {
     sim.step();
     const double gap = 10e-6 - (sim.particles().y[0] + r);
-    if (gap <= 0.0) reached_drum = true;
+    if (gap <= 0.0)
+      reached_drum = true;
     else if (sim.particles().y[0] - r > 1e-8 && sim.step_count() % 10 == 1) {
       if (lifted_charge == 0.0) lifted_charge = sim.particles().charge[0];
       CHECK(sim.particles().charge[0] == lifted_charge);  // isolated: frozen exactly
@@ -115,7 +116,8 @@ TEST_CASE("a toner particle moving through the magnet's field conserves E = KE +
   Config c;
   c.magnet.edge_x = 0.0;
   FieldSetup f;
-  const NipGeometry g{-3e-4, 3e-4, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius, 0};
+  const NipGeometry g{-3e-4, 3e-4, c.rollers.imaging_radius, c.rollers.gap, c.rollers.drum_radius,
+                      0};
   f.magnet = make_field_setup(c, g)->magnet;
   f.magnetization = {mag::MagnetizationLaw::langevin, 0.4, 6.12e4};
   f.dipole_interval = 1;

@@ -42,9 +42,9 @@ TEST_CASE("the coverage recorder records drum positions of particles crossing it
   const double surface = c.rollers.gap + R - std::sqrt(R * R - xr * xr);  // drum above the recorder
   ParticleStore p;
   const ClusterTemplate one = ClusterTemplate::single();
-  p.add_body(one, r, 1700, toner, xr - 1e-6, surface - r + 1e-8, 0.0);   // on the drum
-  p.add_body(one, r, 1700, toner, xr - 2e-6, surface - r - 5e-6, 0.0);   // 5 um below it
-  p.add_body(one, r, 1700, toner, xr - 50e-6, surface - r, 0.0);         // not crossing
+  p.add_body(one, r, 1700, toner, xr - 1e-6, surface - r + 1e-8, 0.0);  // on the drum
+  p.add_body(one, r, 1700, toner, xr - 2e-6, surface - r - 5e-6, 0.0);  // 5 um below it
+  p.add_body(one, r, 1700, toner, xr - 50e-6, surface - r, 0.0);        // not crossing
   rec.observe(p, 1e-3);
   for (std::size_t i = 0; i < 3; ++i) p.x[i] += 3e-6;
   for (std::size_t i = 0; i < 3; ++i) p.sx[i] = p.x[i];
