@@ -10,6 +10,7 @@
 
 #include "core/config_toml.hpp"
 #include "core/io/hdf5_file.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,21 +33,7 @@ Result cli(const std::string& args) {
   return r;
 }
 
-/// A scratch directory removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir()
-      : path(fs::temp_directory_path() / ("tonerdem_cli_" + std::to_string(::getpid()) + "_" +
-                                          std::to_string(reinterpret_cast<std::uintptr_t>(this)))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name, const std::string& text = "") const {
-    const fs::path f = path / name;
-    if (!text.empty()) std::ofstream(f) << text;
-    return f.string();
-  }
-};
+using TempDir = tonerdem::testing::TempDir;
 
 double json_number(const std::string& json, const std::string& key) {
   const std::regex re("\"" + key + "\": ([-+0-9.eE]+)");
