@@ -28,7 +28,7 @@ struct TempDir {
   /// The path of `name` in the directory; with `text`, the file is written first.
   [[nodiscard]] std::string file(const std::string& name, const std::string& text = "") const {
     const std::filesystem::path f = path / name;
-    if (!text.empty()) std::ofstream(f) << text;
+    if (!text.empty()) std::ofstream(f, std::ios::binary) << text;
     return f.string();
   }
 };

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <random>
 #include <string>
 #include <vector>
+#include "support/temp_dir.hpp"
 
 #include "core/errors.hpp"
 #include "core/field_map_io.hpp"
@@ -126,27 +128,7 @@ struct Bicubic {
   }
 };
 
-/// A fresh temporary directory, removed with its contents.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("tonerdem_fieldmap_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(path);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name, const std::string& content = {}) const {
-    const std::string p = (path / name).string();
-    if (!content.empty()) std::ofstream(p, std::ios::binary) << content;
-    return p;
-  }
-};
+using TempDir = tonerdem::testing::TempDir;
 
 /// CSV lines "x,y,Bx,By" of all nodes of a map, in a shuffled order, printed with 17 digits.
 std::vector<std::string> csv_lines(const FieldMap& map) {
