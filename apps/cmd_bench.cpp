@@ -1,4 +1,5 @@
-// tonerdem bench hex2d: the peer benchmark of ../shared/peers, timed loop only.
+// tonerdem bench: hex2d (the peer benchmark of ../shared/peers) and the toner layer (full physics
+// vs contacts), timed loop only.
 #include <omp.h>
 
 #include <chrono>
@@ -14,6 +15,29 @@
 namespace tonerdem::cli {
 namespace {
 
+/// The timed part of a benchmark: warm-up, then `steps` steps on the wall clock.
+struct Timing {
+  std::size_t particles = 0;
+  double wall_seconds = 0.0, particle_steps_per_s = 0.0, contacts_per_particle = 0.0;
+  std::uint64_t rebuilds = 0;  ///< neighbour rebuilds in the timed steps
+};
+
+Timing time_steps(Simulation& sim, long warmup, long steps) {
+  if (steps < 1 || warmup < 0) throw InputError("steps >= 1 and warmup >= 0 are required");
+  sim.run(static_cast<std::uint64_t>(warmup));
+  const std::uint64_t rebuilds0 = sim.rebuild_count();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(static_cast<std::uint64_t>(steps));
+  Timing t;
+  t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.particles = sim.particles().body_count();
+  const double n = static_cast<double>(t.particles);
+  t.particle_steps_per_s = n * static_cast<double>(steps) / t.wall_seconds;
+  t.contacts_per_particle = 2.0 * static_cast<double>(sim.contacts().touching_pairs()) / n;
+  t.rebuilds = sim.rebuild_count() - rebuilds0;
+  return t;
+}
+
 struct Hex2dOptions {
   std::string variant = "dense";
   long n = 10000, steps = 5000, warmup = 200;
@@ -22,26 +46,17 @@ struct Hex2dOptions {
 };
 
 void run_hex2d(const Hex2dOptions& o) {
-  if (o.steps < 1 || o.warmup < 0 || o.threads < 1)
-    throw InputError("steps >= 1, warmup >= 0, threads >= 1");
+  if (o.threads < 1) throw InputError("threads >= 1 is required");
   omp_set_num_threads(o.threads);
   Hex2dProblem h =
       build_hex2d(o.variant == "sparse" ? Hex2dVariant::sparse : Hex2dVariant::dense, o.n, o.seed);
   Simulation sim(std::move(h.particles), std::move(h.setup));
-  sim.run(static_cast<std::uint64_t>(o.warmup));
-  const std::uint64_t rebuilds0 = sim.rebuild_count();
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.run(static_cast<std::uint64_t>(o.steps));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::size_t n = sim.particles().body_count();
-  const double contacts =
-      2.0 * static_cast<double>(sim.contacts().touching_pairs()) / static_cast<double>(n);
+  const Timing t = time_steps(sim, o.warmup, o.steps);
   std::printf(
-      "hex2d N=%zu threads=%d steps=%ld particle_steps_per_s=%.6g contacts_per_particle=%.4g\n", n,
-      o.threads, o.steps, static_cast<double>(n) * static_cast<double>(o.steps) / wall, contacts);
+      "hex2d N=%zu threads=%d steps=%ld particle_steps_per_s=%.6g contacts_per_particle=%.4g\n",
+      t.particles, o.threads, o.steps, t.particle_steps_per_s, t.contacts_per_particle);
   std::fprintf(stderr, "# loop %.4f s, %llu neighbour rebuilds in the timed run, variant %s\n",
-               wall, static_cast<unsigned long long>(sim.rebuild_count() - rebuilds0),
-               o.variant.c_str());
+               t.wall_seconds, static_cast<unsigned long long>(t.rebuilds), o.variant.c_str());
 }
 
 struct LayerOptions {
@@ -51,24 +66,17 @@ struct LayerOptions {
 };
 
 void run_toner_layer(const LayerOptions& o) {
-  if (o.steps < 1 || o.warmup < 0 || o.threads < 1)
-    throw InputError("steps >= 1, warmup >= 0, threads >= 1");
+  if (o.threads < 1) throw InputError("threads >= 1 is required");
   omp_set_num_threads(o.threads);
-  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
-                                    : load_config_file(o.config);
+  const Config c = load_config_or_default(o.config);
   Scenario sc = build_toner_layer(c, o.n, o.physics == "full");
   Simulation sim(std::move(sc.particles), std::move(sc.setup));
-  sim.run(static_cast<std::uint64_t>(o.warmup));
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.run(static_cast<std::uint64_t>(o.steps));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::size_t n = sim.particles().body_count();
+  const Timing t = time_steps(sim, o.warmup, o.steps);
   std::printf(
       "toner-layer N=%zu physics=%s threads=%d steps=%ld particle_steps_per_s=%.6g "
       "contacts_per_particle=%.4g\n",
-      n, o.physics.c_str(), o.threads, o.steps,
-      static_cast<double>(n) * static_cast<double>(o.steps) / wall,
-      2.0 * static_cast<double>(sim.contacts().touching_pairs()) / static_cast<double>(n));
+      t.particles, o.physics.c_str(), o.threads, o.steps, t.particle_steps_per_s,
+      t.contacts_per_particle);
 }
 
 }  // namespace

@@ -52,8 +52,7 @@ void report(const analysis::BootstrapResult& s, std::size_t members, bool json) 
 }
 
 void run(const EnsembleCliOptions& o) {
-  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
-                                    : load_config_file(o.config);
+  const Config c = load_config_or_default(o.config);
   EnsembleOptions eo;
   eo.members = static_cast<std::size_t>(o.members > 0 ? o.members : c.print.members);
   eo.workers = o.workers;

@@ -37,8 +37,7 @@ struct MagnetOptions {
 /// default toner particle there (mean radius, configured cluster; no dipole fields of others).
 void run_magnet(const MagnetOptions& o) {
   namespace mag = kernels::magnetic;
-  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
-                                    : load_config_file(o.config);
+  const Config c = load_config_or_default(o.config);
   if (c.magnet.model == MagnetModel::none) throw InputError("magnet.model is \"none\": no magnet");
   const std::optional<FieldSetup> f = make_field_setup(c, nip_geometry(c));
   const mag::FieldSample s = f->magnet->sample(o.x, o.y);

@@ -21,8 +21,7 @@ struct PrintOptions {
 };
 
 void run_print(const PrintOptions& o) {
-  const Config c = o.config.empty() ? load_config(default_config_toml(), "<embedded default>")
-                                    : load_config_file(o.config);
+  const Config c = load_config_or_default(o.config);
   omp_set_num_threads(o.threads);
   const PrintPlan plan = plan_print(c);
   LinePrintHooks hooks;

@@ -21,9 +21,7 @@ void register_run(CLI::App& app) {
   c->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   c->add_flag("--quiet", *quiet, "no progress line");
   c->callback([=] {
-    const Config cfg = config_path->empty()
-                           ? load_config(default_config_toml(), "<embedded default>")
-                           : load_config_file(*config_path);
+    const Config cfg = load_config_or_default(*config_path);
     o->progress = !*quiet;
     const RunSummary s = run_settling(cfg, *o);
     std::printf("ran %llu steps in %.2f s (%.3g particle-steps/s, %d threads)\n",

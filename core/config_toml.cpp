@@ -589,6 +589,11 @@ Config load_config_file(const std::string& path) {
   return load_config(text, path);
 }
 
+Config load_config_or_default(const std::string& path) {
+  return path.empty() ? load_config(default_config_toml(), "<embedded default>")
+                      : load_config_file(path);
+}
+
 void validate_config(const Config& config, std::string_view source_name) {
   validate(config, source_name, nullptr);
 }

@@ -19,6 +19,9 @@ Config load_config(std::string_view toml_text, std::string_view source_name);
 /// Reads the file at `path` (an unreadable file is an InputError naming it), then load_config.
 Config load_config_file(const std::string& path);
 
+/// The file's configuration, or the embedded default when `path` is empty (the CLI's --config).
+Config load_config_or_default(const std::string& path);
+
 /// The range and cross-field checks of load_config, for a Config built or changed in code (e.g.
 /// by command-line overrides). Throws InputError naming the first offending dotted key.
 void validate_config(const Config& config, std::string_view source_name);
