@@ -9,6 +9,8 @@
 namespace tonerdem {
 namespace {
 
+constexpr double kMaxStepsPerContact = 1e7;
+
 void require_positive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v))
     throw InputError(std::string(what) + " must be positive and finite");
@@ -23,6 +25,11 @@ CollisionResult run_collision(const CollisionRequest& q) {
   require_positive(q.contact_time, "contact time");
   if (!(q.restitution > 0.0 && q.restitution <= 1.0))
     throw InputError("restitution must be in (0, 1]");
+  // The undamped spring's largest overlap, speed / omega with omega = pi / t_n, bounds the damped.
+  if (!(q.speed * q.contact_time / std::numbers::pi < q.radius))
+    throw InputError("speed x contact time / pi (the largest overlap) must be below the radius");
+  if (q.dt && !(q.contact_time / *q.dt <= kMaxStepsPerContact))
+    throw InputError("the time step must be at least contact time / 1e7 (1e7 steps a collision)");
 
   const double m = 4.0 / 3.0 * std::numbers::pi * std::pow(q.radius, 3) * q.density;
   const double m_eff = q.wall ? m : 0.5 * m;

@@ -26,6 +26,8 @@ using kernels::magnetic::FieldMapGrid;
 
 constexpr std::size_t kMaxNodes = 100'000'000;
 constexpr double kGridTolerance = 1e-3;  // [spacings]
+constexpr double kMaxField = 1e3;        // [T], beyond any magnet: keeps the gradients finite
+constexpr double kMinSpacing = 1e-9;     // [m]
 constexpr std::array<const char*, 4> kColumns = {"x", "y", "Bx", "By"};
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -100,7 +102,11 @@ Axis detect_axis(std::vector<double> c, const char* name, const std::string& pat
     fail(path,
          "fewer than 4 x 4 nodes: only " + std::to_string(n) + " distinct " + name + " value(s)");
   }
-  return {c.front(), (c.back() - c.front()) / static_cast<double>(n - 1), n};
+  const double spacing = (c.back() - c.front()) / static_cast<double>(n - 1);
+  if (!(spacing >= kMinSpacing)) {
+    fail(path, std::string("the ") + name + " spacing " + num(spacing) + " m is below 1e-9 m");
+  }
+  return {c.front(), spacing, n};
 }
 
 /// Index of coordinate v on the axis; InputError if it is more than the tolerance off a node.
@@ -151,6 +157,9 @@ std::vector<Row> read_csv_rows(const std::string& path) {
         fail(path, where + "'" + std::string(fields[c]) + "' is not a number");
       }
       if (!std::isfinite(row.v[c])) fail(path, where + "value " + num(row.v[c]) + " is not finite");
+      if (c >= 2 && std::abs(row.v[c]) > kMaxField) {
+        fail(path, where + "value " + num(row.v[c]) + " T is beyond +-1e3 T");
+      }
     }
     rows.push_back(row);
   }
@@ -233,20 +242,21 @@ FieldMap load_field_map_hdf5(const std::string& path) {
       attr[k] = file.get_attribute_double("/", kNames[k]);
       if (!std::isfinite(attr[k]))
         fail(path, std::string("attribute ") + kNames[k] + " is not finite");
-      if (k >= 2 && !(attr[k] > 0.0)) {
+      if (k >= 2 && !(attr[k] >= kMinSpacing)) {
         fail(path, std::string("attribute ") + kNames[k] + " = " + num(attr[k]) +
-                       " must be a positive spacing");
+                       " must be a positive spacing of at least 1e-9 m");
       }
     }
     const std::vector<double> bx = file.read_doubles("/Bx"), by = file.read_doubles("/By");
     for (const auto& [values, name] : {std::pair{&bx, "/Bx"}, std::pair{&by, "/By"}}) {
-      const auto bad =
-          std::find_if(values->begin(), values->end(), [](double v) { return !std::isfinite(v); });
+      const auto bad = std::find_if(values->begin(), values->end(), [](double v) {
+        return !(std::abs(v) <= kMaxField);  // NaN, inf or beyond any magnet
+      });
       if (bad != values->end()) {
         const auto k = static_cast<std::size_t>(bad - values->begin());
         fail(path, std::string(name) + "[" + std::to_string(k / nx) + "][" +
                        std::to_string(k % nx) + "] (row = y index, column = x index) is " +
-                       num(*bad) + ", not finite");
+                       num(*bad) + (std::isfinite(*bad) ? " T, beyond +-1e3 T" : ", not finite"));
       }
     }
     return FieldMap({attr[0], attr[1], attr[2], attr[3], nx, ny}, bx, by);

@@ -5,7 +5,7 @@
 //   /Bx, /By            2-D float datasets, ny x nx (row j = y index, column i = x index), so that
 //                       the row-major element j nx + i is node (x0 + i hx, y0 + j hy)  [T]
 //   attributes on "/":  x0, y0 (first node), hx, hy (spacing > 0), numeric scalars  [m]
-//   at least 4 x 4 nodes, at most 1e8; every value finite.
+//   at least 4 x 4 nodes, at most 1e8; spacings >= 1e-9 m; every value finite, |B| <= 1e3 T.
 //
 // CSV layout (load_field_map_csv): one node per line, four comma-separated columns x, y, Bx, By
 // ([m], [m], [T], [T]), the nodes of a complete regular grid in any order. Blank lines and lines
@@ -15,11 +15,13 @@
 // less than a quarter of the largest gap, give nx (ny), x0 = min x and hx = (max x - min x)/(nx-1);
 // every coordinate must then lie within 1e-3 spacings of a node x0 + i hx (this absorbs the
 // rounding of printed coordinates; a position error of 1e-3 hx changes B by 1e-3 hx |grad B|).
+// As for HDF5: spacings >= 1e-9 m, |Bx|, |By| <= 1e3 T (beyond any magnet; keeps grad B finite).
 //
 // Every malformed file throws tonerdem::InputError naming the file and the problem (and, for
 // CSV, the line and column): missing or unreadable file, not HDF5, missing or misshapen dataset
-// or attribute, non-positive spacing, a field that is not a number, NaN or inf, a wrong number of
-// columns, an irregular grid, a duplicate or missing node, fewer than 4 x 4 nodes.
+// or attribute, a spacing below 1e-9 m, a field that is not a number, NaN, inf or beyond 1e3 T,
+// a wrong number of columns, an irregular grid, a duplicate or missing node, fewer than 4 x 4
+// nodes.
 #include <string>
 
 #include "kernels/magnetic/field_map.hpp"

@@ -52,10 +52,12 @@ std::string normalize(const std::string& path) {
 }
 
 void check(herr_t rc, const char* op, const std::string& object, const FileState& f) {
-  if (rc < 0) {
-    throw std::runtime_error("HDF5: cannot " + std::string(op) + " '" + object + "' in '" + f.path +
-                             "': " + hdf5_detail());
-  }
+  if (rc >= 0) return;
+  const std::string what =
+      "HDF5: cannot " + std::string(op) + " '" + object + "' in '" + f.path + "': " + hdf5_detail();
+  // A file opened for reading is the user's input: a corrupt or foreign one is theirs to fix.
+  if (f.partial_path.empty()) throw InputError(what);
+  throw std::runtime_error(what);
 }
 
 hid_t check_id(hid_t id, const char* op, const std::string& object, const FileState& f) {

@@ -10,9 +10,10 @@
 // slash is added. Groups are created on demand by every writer.
 //
 // Errors: a failed HDF5 call throws std::runtime_error naming the operation, the object and the
-// file. Reading a file that is missing, not HDF5, truncated, or that lacks a requested object or
-// attribute (or holds it with the wrong type) throws tonerdem::InputError. HDF5's own error-stack
-// printing is silenced. Not thread-safe: use one Hdf5File (and its writers) from one thread.
+// file. Reading a file that is missing, not HDF5, truncated or corrupt, or that lacks a requested
+// object or attribute (or holds it with the wrong type or kind) throws tonerdem::InputError: every
+// failure on a file opened by open_read() is one. HDF5's own error-stack printing is silenced.
+// Not thread-safe: use one Hdf5File (and its writers) from one thread.
 #include <concepts>
 #include <cstddef>
 #include <cstdint>

@@ -49,7 +49,8 @@ void silence_hdf5_errors();
 std::string hdf5_detail();
 /// "a//b/" -> "/a/b"; "" -> "/".
 std::string normalize(const std::string& path);
-/// Throws std::runtime_error "HDF5: cannot <op> '<object>' in '<file>': <detail>" if rc < 0.
+/// Throws "HDF5: cannot <op> '<object>' in '<file>': <detail>" if rc < 0: tonerdem::InputError for
+/// a file opened for reading (its content is the user's input), else std::runtime_error.
 void check(herr_t rc, const char* op, const std::string& object, const FileState& f);
 hid_t check_id(hid_t id, const char* op, const std::string& object, const FileState& f);
 /// A link-creation property list that creates missing parent groups.
