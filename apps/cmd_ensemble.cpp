@@ -1,77 +1,108 @@
-// tonerdem ensemble: N line prints concurrently, the averaged coverage and the edge sharpness;
-// tonerdem analyze: the same analysis from an ensemble file.
+// tonerdem ensemble: N line prints concurrently (or a slice of them, or the rest of an interrupted
+// run; over the ranks of an MPI job when started by mpirun), the averaged coverage and the edge
+// sharpness; tonerdem analyze: the same analysis from an ensemble file.
+#include <csignal>
 #include <cstdio>
+#include <limits>
 #include <memory>
+#include <regex>
 #include <stdexcept>
 
 #include "apps/commands.hpp"
-#include "apps/json.hpp"
+#include "apps/ensemble_report.hpp"
+#include "apps/interrupt.hpp"
 #include "core/config_toml.hpp"
-#include "core/ensemble.hpp"
-#include "core/figures.hpp"
-
-#include <filesystem>
+#include "core/ensemble_file.hpp"
+#include "core/ensemble_job.hpp"
+#include "core/errors.hpp"
+#include "core/member_store.hpp"
+#include "core/presets.hpp"
+#ifdef TONERDEM_MPI
+#include "apps/mpi/mpi_process_group.hpp"
+#endif
 
 namespace tonerdem::cli {
 namespace {
 
 struct EnsembleCliOptions {
-  std::string config, output = "tonerdem_ensemble.h5";
-  long members = 0;  ///< 0: print.members of the config
+  std::string config, preset = "default", output = "tonerdem_ensemble.h5", members, resume;
   int workers = 1;
   bool json = false, quiet = false;
 };
 
-/// FILE.h5 -> FILE_coverage.png beside it.
-std::string coverage_png_path(const std::string& h5) {
-  std::filesystem::path p(h5);
-  return (p.parent_path() / (p.stem().string() + "_coverage.png")).string();
+std::unique_ptr<ProcessGroup> process_group() {
+#ifdef TONERDEM_MPI
+  if (launched_by_mpi()) return std::make_unique<MpiProcessGroup>();
+#endif
+  return std::make_unique<SingleProcess>();
 }
 
-void report(const analysis::BootstrapResult& s, std::size_t members, bool json) {
-  const analysis::LineFit& e = s.estimate;
-  if (json) {
-    JsonObject j;
-    j.add("edge_front_um", e.front.sharpness_um()).add("edge_back_um", e.back.sharpness_um());
-    j.add("edge_front_ci95_um", std::vector<double>{s.front_um.lower, s.front_um.upper});
-    j.add("edge_back_ci95_um", std::vector<double>{s.back_um.lower, s.back_um.upper});
-    j.add("members", static_cast<long>(members));
-    j.add("fits_converged", static_cast<long>(e.converged()));
-    j.add("bootstrap_failed", static_cast<long>(s.failed));
-    std::printf("%s\n", j.str().c_str());
-    return;
+/// --members: "N" (members 0..N-1 of an ensemble of N) or "A:B" (members A..B-1 of the
+/// configuration's print.members).
+void apply_members(const std::string& arg, EnsembleRequest& rq) {
+  Config& c = *rq.config;
+  rq.last = static_cast<std::size_t>(c.print.members);
+  if (arg.empty()) return;
+  std::smatch m;
+  if (std::regex_match(arg, m, std::regex(R"(([0-9]{1,9}))"))) {
+    rq.last = std::stoul(m[1]);
+    c.print.members = static_cast<std::int64_t>(rq.last);
+  } else if (std::regex_match(arg, m, std::regex(R"(([0-9]{1,9}):([0-9]{1,9}))"))) {
+    rq.first = std::stoul(m[1]);
+    rq.last = std::stoul(m[2]);
+  } else {
+    throw InputError("--members: expected N or A:B, got '" + arg + "'");
   }
-  std::printf(
-      "edge sharpness (10-90%% distance, sigmoid fit of the average of %zu members,\n"
-      "95%% bootstrap intervals over members, %zu resamples, %zu failed):\n",
-      members, s.resamples, s.failed);
-  std::printf("  front  %8.2f um   [%.2f, %.2f]%s\n", e.front.sharpness_um(), s.front_um.lower,
-              s.front_um.upper, e.front.converged ? "" : "  (fit did not converge)");
-  std::printf("  back   %8.2f um   [%.2f, %.2f]%s\n", e.back.sharpness_um(), s.back_um.lower,
-              s.back_um.upper, e.back.converged ? "" : "  (fit did not converge)");
+}
+
+void summarize(const EnsembleOutcome& out, const EnsembleCliOptions& o, const std::string& path,
+               int ranks) {
+  const EnsembleSlice& s = out.slice;
+  if (s.complete()) {
+    const EnsembleResult& r = *out.aggregate;
+    if (!r.sharpness)
+      throw std::runtime_error("the members are saved in " + path +
+                               ", but their coverage could not be analysed: " + r.analysis_error);
+    std::vector<analysis::CoverageCurve> curves;
+    for (const LinePrintResult& m : r.members) curves.push_back(m.coverage);
+    const std::string png = report_ensemble(path, curves, *r.sharpness, o.json);
+    if (o.json) return;
+    std::printf("%zu members, results: %s, picture: %s\n", s.size(), path.c_str(), png.c_str());
+  } else if (o.json) {
+    std::printf("{\"first_member\": %zu, \"last_member\": %zu, \"ensemble_members\": %zu}\n",
+                s.first, s.last, s.total);
+    return;
+  } else {
+    std::printf("%s in %s: merge the slices with `tonerdem merge`\n", s.describe().c_str(),
+                path.c_str());
+  }
+  if (out.computed > 0)
+    std::printf("%zu computed in %.1f s (%.3g particle-steps/s, %d workers x %d ranks)\n",
+                out.computed, out.wall_seconds, out.particle_steps / out.wall_seconds, o.workers,
+                ranks);
 }
 
 void run(const EnsembleCliOptions& o) {
-  const Config c = load_config_or_default(o.config);
-  EnsembleOptions eo;
-  eo.members = static_cast<std::size_t>(o.members > 0 ? o.members : c.print.members);
-  eo.workers = o.workers;
-  eo.progress = !o.quiet && !o.json;
-  const EnsembleResult r = run_ensemble(c, eo);
-  write_ensemble_file(o.output, c, eo, r);
-  if (!r.sharpness)
-    throw std::runtime_error("the members are saved in " + o.output +
-                             ", but their coverage could not be analysed: " + r.analysis_error);
-  std::vector<analysis::CoverageCurve> curves;
-  for (const LinePrintResult& m : r.members) curves.push_back(m.coverage);
-  const std::string png = coverage_png_path(o.output);
-  write_coverage_png(png, curves, r.average, r.sharpness->estimate);
-  report(*r.sharpness, r.members.size(), o.json);
-  if (!o.json)
-    std::printf(
-        "%zu members in %.1f s (%.3g particle-steps/s, %d workers); results: %s, picture: %s\n",
-        r.members.size(), r.wall_seconds, r.particle_steps / r.wall_seconds, o.workers,
-        o.output.c_str(), png.c_str());
+  EnsembleRequest rq;
+  rq.resume = !o.resume.empty();
+  rq.output = rq.resume ? o.resume : o.output;
+  if (!rq.resume || !o.config.empty()) rq.config = load_config_with_preset(o.preset, o.config);
+  if (!rq.resume) apply_members(o.members, rq);
+  rq.workers = o.workers;
+  rq.progress = !o.quiet && !o.json;
+  const SignalStop signals;
+  rq.stop = [&signals] { return signals.signal() != 0; };
+  const std::unique_ptr<ProcessGroup> group = process_group();
+  const EnsembleOutcome out = run_ensemble_job(rq, *group);
+  if (group->rank() != 0) return;
+  if (!out.complete) {
+    const int sig = signals.signal() != 0 ? signals.signal() : SIGTERM;
+    throw Interrupted(std::to_string(out.finished) + " of " + std::to_string(out.slice.size()) +
+                          " members are saved in " + MemberStore::directory(rq.output) +
+                          "; continue with: tonerdem ensemble --resume " + rq.output,
+                      128 + sig);
+  }
+  summarize(out, o, rq.output, group->size());
 }
 
 }  // namespace
@@ -80,27 +111,47 @@ void register_ensemble(CLI::App& app) {
   auto o = std::make_shared<EnsembleCliOptions>();
   CLI::App* c = app.add_subcommand(
       "ensemble", "N stochastic line prints, averaged coverage and edge sharpness");
-  c->add_option("--config", o->config, "TOML configuration (default: the embedded one)");
-  c->add_option("--members", o->members, "ensemble size (default: print.members)");
+  c->add_option("--config", o->config,
+                "TOML configuration (default: the embedded one; with --resume: must match); its "
+                "keys override the preset's");
+  c->add_option("--preset", o->preset, "default, quick (the ensemble in ~10 min) or paper")
+      ->capture_default_str();
+  CLI::Option* members_opt = c->add_option(
+      "--members", o->members,
+      "N: ensemble size (default: print.members); A:B: members A..B-1 only (a slice)");
+  CLI::Option* output_opt = c->add_option("--output", o->output, "HDF5 ensemble file");
+  c->add_option("--resume", o->resume, "continue the interrupted ensemble of this file")
+      ->excludes(members_opt)
+      ->excludes(output_opt);
   c->add_option("--workers", o->workers, "concurrent members (oneTBB)")->check(CLI::PositiveNumber);
-  c->add_option("--output", o->output, "HDF5 ensemble file");
   c->add_flag("--json", o->json, "print a JSON summary");
   c->add_flag("--quiet", o->quiet, "no progress line");
   c->callback([o] { run(*o); });
 
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto first = std::make_shared<std::size_t>(0);
   CLI::App* a =
       app.add_subcommand("analyze", "Coverage fits and edge sharpness of an ensemble file");
   a->add_option("file", *file, "ensemble HDF5 file")->required();
   a->add_flag("--json", *json, "print a JSON summary");
-  a->callback([file, json] {
-    const std::vector<analysis::CoverageCurve> members = read_ensemble_members(*file);
-    const Config stored = load_config(read_config_text(*file), *file);
+  a->add_option("--first", *first,
+                "analyse members 0..N-1 only (an ensemble of N: members do not depend on N)")
+      ->check(CLI::Range(std::size_t{2}, std::numeric_limits<std::size_t>::max()));
+  a->callback([file, json, first] {
+    const EnsembleFile f = read_ensemble_file(*file);
+    if (!f.slice.complete())
+      throw InputError(*file + " holds " + f.slice.describe() +
+                       ": merge the slices first (tonerdem merge)");
+    std::vector<analysis::CoverageCurve> members;
+    for (const LinePrintResult& m : f.members) members.push_back(m.coverage);
+    if (*first > members.size())
+      throw InputError(*file + " holds " + std::to_string(members.size()) + " members, not " +
+                       std::to_string(*first));
+    if (*first > 0) members.resize(*first);
+    const Config stored = load_config(f.slice.config_toml, *file);
     const analysis::BootstrapResult s = analyse_members(members, stored.simulation.seed, 1000);
-    const std::string png = coverage_png_path(*file);
-    write_coverage_png(png, members, analysis::average(members), s.estimate);
-    report(s, members.size(), *json);
+    const std::string png = report_ensemble(*file, members, s, *json);
     if (!*json) std::printf("picture: %s\n", png.c_str());
   });
 }

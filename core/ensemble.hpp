@@ -2,15 +2,19 @@
 // The ensemble of line prints: N members with independent random inflows (member k's streams are
 // keyed by k), executed concurrently on a oneTBB task arena, each member single-threaded; the
 // aggregate coverage curve, its sigmoid fits and bootstrap confidence intervals. Results do not
-// depend on the number of workers: every member is a deterministic function of (config, k), and the
+// depend on the number of workers, on the order in which members finish, or on which run or
+// process computed them: every member is a deterministic function of (config, k), and the
 // aggregation runs in member order.
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/analysis/bootstrap.hpp"
 #include "core/config.hpp"
+#include "core/ensemble_progress.hpp"
 #include "core/line_print.hpp"
 
 namespace tonerdem {
@@ -22,8 +26,14 @@ struct EnsembleOptions {
   std::size_t bootstrap_resamples = 1000;
 };
 
+/// One finished member: its index k (which selects its random streams) and its result.
+struct MemberResult {
+  std::size_t index = 0;
+  LinePrintResult result;
+};
+
 struct EnsembleResult {
-  std::vector<LinePrintResult> members;
+  std::vector<LinePrintResult> members;  ///< members 0..N-1 in order
   analysis::CoverageCurve average;
   /// Estimate (fit of the average) and 95% intervals; empty when the fits failed (the reason in
   /// analysis_error): the members' curves are kept either way.
@@ -32,22 +42,30 @@ struct EnsembleResult {
   double wall_seconds = 0.0, particle_steps = 0.0;
 };
 
-/// Runs the members and analyses them; a failing analysis (no line printed, too few members for a
-/// fit) leaves `sharpness` empty rather than throwing.
+struct MemberRunOptions {
+  int workers = 1;
+  /// Called once per finished member, one call at a time, in completion order (e.g. to commit it).
+  std::function<void(const MemberResult&)> on_done;
+  /// Asked before a member starts; once true, no further member starts (running ones finish).
+  std::function<bool()> stop;
+  EnsembleProgress* progress = nullptr;  ///< told of every finished member when set
+};
+
+/// Runs the members `todo` on a oneTBB arena of `workers` threads; returns those that ran (all of
+/// them unless `stop` intervened), ordered by index.
+std::vector<MemberResult> run_members(const Config& c, std::span<const std::size_t> todo,
+                                      const MemberRunOptions& o);
+
+/// The aggregate of a complete ensemble (members 0..N-1 in order, N >= 2): the average curve and
+/// the fits; a failing analysis (no line printed) leaves `sharpness` empty rather than throwing.
+EnsembleResult aggregate_ensemble(const Config& c, std::vector<LinePrintResult> members,
+                                  std::size_t bootstrap_resamples);
+
+/// Runs all members in memory and aggregates them.
 EnsembleResult run_ensemble(const Config& c, const EnsembleOptions& o);
 
 /// Edge sharpness and its intervals from members' curves (what `analyze` recomputes from a file).
 analysis::BootstrapResult analyse_members(const std::vector<analysis::CoverageCurve>& members,
                                           std::uint64_t seed, std::size_t resamples);
-
-/// Writes the ensemble file (layout: docs/OUTPUT.md) atomically.
-void write_ensemble_file(const std::string& path, const Config& c, const EnsembleOptions& o,
-                         const EnsembleResult& r);
-
-/// The resolved configuration (TOML) stored in a result file.
-std::string read_config_text(const std::string& path);
-
-/// Reads the members' coverage curves of an ensemble file (InputError for a foreign layout).
-std::vector<analysis::CoverageCurve> read_ensemble_members(const std::string& path);
 
 }  // namespace tonerdem

@@ -1,0 +1,15 @@
+#pragma once
+// Slices of one ensemble (`tonerdem ensemble --members A:B`, e.g. the tasks of a batch job array)
+// merged into the whole ensemble, identical to the file of a single run.
+#include <string>
+#include <vector>
+
+#include "core/ensemble_file.hpp"
+
+namespace tonerdem {
+
+/// Reads the slice files and merges their members in order. InputError naming the files unless
+/// the configurations agree and the member ranges neither overlap nor leave a gap in 0..N-1.
+EnsembleFile merge_slices(const std::vector<std::string>& paths);
+
+}  // namespace tonerdem
