@@ -3,6 +3,8 @@
 //   forces sphere-plane  electrostatic force on a grounded sphere near a plane at voltage V
 //   forces dipole-pair   magnetic force on point dipole 1 from point dipole 2
 //   forces magnet        the magnet's field, its gradient and the force on a default toner particle
+//   forces map           the net force towards the drum on a test particle over the nip, drum on
+//                        and off (core/force_map.hpp): two PNGs and a summary
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,8 @@
 #include "core/config_toml.hpp"
 #include "core/errors.hpp"
 #include "core/field_setup.hpp"
+#include "core/figures.hpp"
+#include "core/force_map.hpp"
 #include "kernels/electric/sphere_plane.hpp"
 #include "kernels/magnetic/dipole.hpp"
 
@@ -59,6 +63,49 @@ void run_magnet(const MagnetOptions& o) {
                 s.grad.xx, s.grad.xy, s.grad.yx, s.grad.yy);
     std::printf("toner particle: m = (%.6g, %.6g) A m^2, F = (%.6g, %.6g) N\n", m.x, m.y, force[0],
                 force[1]);
+  }
+}
+
+struct MapOptions {
+  std::string config, output = "force_map.png";
+  std::size_t nx = ForceMapSize{}.nx, ny = ForceMapSize{}.ny;
+  bool json = false;
+};
+
+/// FILE.png -> FILE_<panel>.png
+std::string panel_path(const std::string& png, const char* panel) {
+  return png.substr(0, png.size() - 4) + "_" + panel + ".png";
+}
+
+void run_map(const MapOptions& o) {
+  if (o.output.size() < 5 || o.output.substr(o.output.size() - 4) != ".png")
+    throw InputError("--output must be a file name ending in .png");
+  if (o.nx < 2 || o.ny < 2 || static_cast<double>(o.nx) * static_cast<double>(o.ny) > 1e7)
+    throw InputError("--nx and --ny must be at least 2, with at most 1e7 nodes in all");
+  const Config c = load_config_or_default(o.config);
+  const ForceMap m = make_force_map(c, make_field_setup(c, nip_geometry(c)), {o.nx, o.ny});
+  char on_title[160];
+  std::snprintf(on_title, sizeof on_title,
+                "Force towards the DI-drum at %g V (electric only within %g µm of it)", m.voltage,
+                c.electric.range * 1e6);
+  const std::string on_png = panel_path(o.output, "on"), off_png = panel_path(o.output, "off");
+  write_force_map_png(on_png, m, m.on, c, on_title);
+  write_force_map_png(off_png, m, m.off, c, "Force towards the DI-drum at 0 V (the magnet alone)");
+  const ForceMapSummary on = summarize(m.on), off = summarize(m.off);
+  if (o.json) {
+    JsonObject j;
+    j.add("voltage_V", m.voltage).add("radius_m", m.radius).add("range_m", c.electric.range);
+    j.add("on_max_force_N", on.max_force).add("on_min_force_N", on.min_force);
+    j.add("on_drum_wins_fraction", on.drum_wins_fraction);
+    j.add("off_max_force_N", off.max_force).add("off_min_force_N", off.min_force);
+    j.add("off_drum_wins_fraction", off.drum_wins_fraction);
+    j.add("png_on", on_png).add("png_off", off_png);
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    for (const auto& [name, s] : {std::pair{"on ", on}, std::pair{"off", off}})
+      std::printf("drum %s: F from %.4g to %.4g N, the drum wins on %.1f%% of the gap\n", name,
+                  s.min_force, s.max_force, 100.0 * s.drum_wins_fraction);
+    std::printf("wrote %s and %s\n", on_png.c_str(), off_png.c_str());
   }
 }
 
@@ -112,6 +159,8 @@ void run_dipole_pair(const DipolePairOptions& o) {
   const auto r = parse_vec2(o.r, "--r");
   if (r.x == 0.0 && r.y == 0.0) throw InputError("--r must not be zero (coincident dipoles)");
   const auto f = kernels::magnetic::dipole_pair_force(m1, m2, r);
+  if (!std::isfinite(f.x) || !std::isfinite(f.y))
+    throw InputError("the force overflows the double range: --m1, --m2 or --r are out of scale");
   if (o.json) {
     JsonObject j;
     j.add("fx_N", f.x).add("fy_N", f.y);
@@ -157,6 +206,18 @@ void register_forces(CLI::App& app) {
   mg->add_option("--y", mo->y, "y in the nip frame [m]")->required();
   mg->add_flag("--json", mo->json, "print one JSON object");
   mg->callback([mo] { run_magnet(*mo); });
+
+  auto ma = std::make_shared<MapOptions>();
+  CLI::App* mp = forces->add_subcommand(
+      "map",
+      "Net force towards the DI-drum on a grounded test particle over the nip, drum on and off");
+  mp->add_option("--config", ma->config, "TOML configuration (default: the embedded one)");
+  mp->add_option("--output", ma->output, "FILE.png: writes FILE_on.png and FILE_off.png")
+      ->capture_default_str();
+  mp->add_option("--nx", ma->nx, "grid nodes along the window, >= 2")->capture_default_str();
+  mp->add_option("--ny", ma->ny, "grid nodes across the gap, >= 2")->capture_default_str();
+  mp->add_flag("--json", ma->json, "print one JSON object with the summary");
+  mp->callback([ma] { run_map(*ma); });
 }
 
 }  // namespace tonerdem::cli

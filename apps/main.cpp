@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 #include "core/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -15,14 +16,21 @@ int main(int argc, char** argv) {
   tonerdem::cli::register_forces(app);
   tonerdem::cli::register_print(app);
   tonerdem::cli::register_ensemble(app);
+  tonerdem::cli::register_merge(app);
+  tonerdem::cli::register_sweep(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand's own exit status (bench compare)
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const tonerdem::InputError& e) {
     std::fprintf(stderr, "tonerdem: error: %s\n", e.what());
     return 2;
+  } catch (const tonerdem::cli::Interrupted& e) {
+    std::fprintf(stderr, "tonerdem: interrupted: %s\n", e.what());
+    return e.exit_status();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tonerdem: fatal: %s\n", e.what());
     return 1;

@@ -6,8 +6,10 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build git pkg-config
   libeigen3-dev libtbb-dev libhdf5-dev hdf5-tools
-  libbenchmark-dev catch2 libtomlplusplus-dev libcli11-dev
+  libbenchmark-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libpng-dev python3
+  libopenmpi-dev openmpi-bin
+  clang libomp-14-dev llvm  # the fuzz preset: libFuzzer, OpenMP for Clang, llvm-symbolizer
 )
 
 missing=()

@@ -5,6 +5,6 @@ target_include_directories(tonerdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINA
 target_link_libraries(tonerdem_core
   PUBLIC tonerdem_kernels Eigen3::Eigen TBB::tbb tomlplusplus::tomlplusplus
          ${HDF5_C_LIBRARIES}
-  PRIVATE tonerdem_warnings)
+  PRIVATE nlohmann_json::nlohmann_json tonerdem_warnings)
 target_link_libraries(tonerdem_core PUBLIC PNG::PNG)
 target_include_directories(tonerdem_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})

@@ -56,7 +56,7 @@ struct RollersConfig {
 };
 
 struct DomainConfig {
-  double width = 0.6e-3;  ///< x extent of the window around the nip [m]
+  double width = 1.0e-3;  ///< x extent of the window around the nip [m]
   /// body acceleration [m/s^2] (Earth's gravity; the magnet's pull on toner is ~200 times larger)
   std::array<double, 2> gravity = {0.0, -9.81};
 
@@ -124,12 +124,14 @@ struct PrintConfig {
   std::int64_t line_pixels = 4;   ///< line length in pixels along the drum
   double line_start = 0.3e-3;     ///< time the track switches on [s] (the nip fills before)
   double tail = 0.1e-3;  ///< simulated time after the line's end has passed the recorder [s]
-  double inflow_thickness = 29e-6;  ///< toner layer on the DI-drum entering the window [m]
-  double inflow_packing = 0.5;      ///< area fraction of that layer [-]
-  double record_x = 0.25e-3;        ///< recording line downstream of the nip, x in the window [m]
-  double on_drum_gap = 0.5e-6;      ///< a particle is on the drum when its gap is below this [m]
-  double coverage_bin = 2e-6;       ///< bin width of the coverage curves [m]
-  std::int64_t members = 50;        ///< ensemble size (independent random inflows)
+  double inflow_thickness = 29e-6;       ///< toner layer on the DI-drum entering the window [m]
+  double inflow_packing = 0.5;           ///< area fraction of that layer [-]
+  double roller_inflow_thickness = 0.0;  ///< toner layer on the imaging roller entering [m]
+  double roller_inflow_packing = 0.5;    ///< area fraction of that layer [-]
+  double record_x = 0.45e-3;    ///< recording line downstream of the nip, x in the window [m]
+  double on_drum_gap = 0.5e-6;  ///< a particle is on the drum when its gap is below this [m]
+  double coverage_bin = 2e-6;   ///< bin width of the coverage curves [m]
+  std::int64_t members = 50;    ///< ensemble size (independent random inflows)
 
   bool operator==(const PrintConfig&) const = default;
 };

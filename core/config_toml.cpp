@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,11 +22,13 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/toml_shield.hpp"
 
 namespace tonerdem {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kMaxSteps = 9007199254740992.0;  // 2^53: step counts exact in a double
 
 template <class... Parts>
 std::string cat(const Parts&... parts) {
@@ -134,7 +137,8 @@ using Ele = ElectricConfig;
 using Pri = PrintConfig;
 constexpr auto simulation_fields = std::to_array<Field<Sim>>({
     {"dt", &Sim::dt, positive, "s", "time step; refused above the integrator's stability limit"},
-    {"duration", &Sim::duration, positive, "s", "simulated time", ">= simulation.dt"},
+    {"duration", &Sim::duration, positive, "s", "simulated time",
+     ">= simulation.dt and <= 2^53 simulation.dt"},
     {"integrator", &Sim::integrator, finite, "",
      "time integrator: velocity Verlet or explicit Newmark"},
     {"seed", &Sim::seed, finite, "",
@@ -142,7 +146,8 @@ constexpr auto simulation_fields = std::to_array<Field<Sim>>({
     {"skin", &Sim::skin, positive, "m", "Verlet-list skin added to the contact search distance"},
 });
 constexpr auto domain_fields = std::to_array<Field<Dom>>({
-    {"width", &Dom::width, positive, "m", "x extent of the window around the nip"},
+    {"width", &Dom::width, positive, "m", "x extent of the window around the nip",
+     "<= min(rollers.imaging_radius, rollers.drum_radius)"},
     {"gravity", &Dom::gravity, finite, "m/s^2", "body acceleration [x, y] (stands in for magnets)"},
 });
 constexpr auto rollers_fields = std::to_array<Field<Rol>>({
@@ -153,7 +158,8 @@ constexpr auto rollers_fields = std::to_array<Field<Rol>>({
     {"drum_radius", &Rol::drum_radius, positive, "m", "radius of the DI-drum (upper roller)"},
     {"drum_surface_speed", &Rol::drum_surface_speed, finite, "m/s",
      "DI-drum surface speed, +: moves +x at the nip"},
-    {"gap", &Rol::gap, positive, "m", "closest distance between the roller surfaces"},
+    {"gap", &Rol::gap, positive, "m", "closest distance between the roller surfaces",
+     "> the largest toner sphere diameter"},
 });
 constexpr auto toner_fields = std::to_array<Field<Ton>>({
     {"count", &Ton::count, at_least_one, "", "number of toner particles (clusters)"},
@@ -242,6 +248,10 @@ constexpr auto print_fields = std::to_array<Field<Pri>>({
     {"inflow_thickness", &Pri::inflow_thickness, positive, "m",
      "toner layer on the DI-drum entering the window", "< rollers.gap"},
     {"inflow_packing", &Pri::inflow_packing, open_unit, "", "area fraction of the inflow layer"},
+    {"roller_inflow_thickness", &Pri::roller_inflow_thickness, non_negative, "m",
+     "toner layer on the imaging roller entering the window (0: none)"},
+    {"roller_inflow_packing", &Pri::roller_inflow_packing, open_unit, "",
+     "area fraction of the imaging roller's inflow layer"},
     {"record_x", &Pri::record_x, finite, "m", "x of the coverage recorder downstream of the nip",
      "inside the window, > 0"},
     {"on_drum_gap", &Pri::on_drum_gap, positive, "m",
@@ -384,7 +394,7 @@ void read(bool& out, const toml::node& n, const Where& w) {
 }
 void read(std::string& out, const toml::node& n, const Where& w) {
   if (!n.is_string()) fail(w, "expected a string, got " + type_name(n));
-  out = n.as_string()->get();
+  out = unshield_toml_text(n.as_string()->get());
 }
 template <Enum E>
 void read(E& out, const toml::node& n, const Where& w) {
@@ -414,7 +424,13 @@ std::string write(const std::string& v) {
   std::string q = "\"";
   for (char c : v) {
     if (c == '"' || c == '\\') q += '\\';
-    q += c;
+    if (const auto u = static_cast<unsigned char>(c); u < 0x20 || u == 0x7F) {
+      std::array<char, 8> hex{};  // TOML strings hold control characters only as escapes
+      std::snprintf(hex.data(), hex.size(), "\\u%04X", u);
+      q += hex.data();
+    } else {
+      q += c;
+    }
   }
   return q + "\"";
 }
@@ -484,6 +500,9 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
   at_least_dt("simulation.duration", cfg.simulation.duration);
   at_least_dt("output.timeseries_interval", cfg.output.timeseries_interval);
   at_least_dt("output.snapshot_interval", cfg.output.snapshot_interval);
+  require(cfg.simulation.duration / dt <= kMaxSteps, "simulation.duration",
+          cat("must be at most 2^53 steps of simulation.dt = ", num(dt), " s, got ",
+              num(cfg.simulation.duration / dt), " steps"));
   for (const auto& c : contact_tables) {
     const ContactConfig& law = cfg.*(c.member);
     require(law.mu_dynamic <= law.mu_static, cat(c.path, ".mu_dynamic"),
@@ -497,6 +516,23 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
                 " m (adhesive pairs must be in the neighbour list), got ",
                 num(law.pull_off_distance), " m"));
   }
+  // Sizes far beyond any run, so that counts derived from them cannot overflow.
+  require(cfg.toner.count <= 1'000'000'000, "toner.count",
+          cat("must be at most 1e9, got ", std::to_string(cfg.toner.count)));
+  require(cfg.print.members <= 1'000'000, "print.members",
+          cat("must be at most 1e6, got ", std::to_string(cfg.print.members)));
+  // The window is the nip: its ends |x| = width / 2 stay within half a radius of both rollers.
+  const double r_min = std::min(cfg.rollers.imaging_radius, cfg.rollers.drum_radius);
+  require(cfg.domain.width <= r_min, "domain.width",
+          cat("must be <= min(rollers.imaging_radius, rollers.drum_radius) = ", num(r_min),
+              " m (the window's ends stay within half a radius of the nip), got ",
+              num(cfg.domain.width), " m"));
+  const TonerConfig& toner = cfg.toner;
+  const double diameter = 2.0 * toner.radius_mean * (1.0 + toner.radius_spread);
+  require(cfg.rollers.gap > diameter, "rollers.gap",
+          cat("must be > the largest toner sphere diameter 2 toner.radius_mean (1 + "
+              "toner.radius_spread) = ",
+              num(diameter), " m, got ", num(cfg.rollers.gap), " m"));
   const MagnetConfig& mag = cfg.magnet;
   require(mag.model != MagnetModel::map || !mag.map_file.empty(), "magnet.map_file",
           "must name a field map (.h5 or .csv) when magnet.model = \"map\"");
@@ -507,18 +543,23 @@ void validate(const Config& cfg, std::string_view source, const toml::table* doc
           num(cfg.rollers.imaging_radius), " m (the magnet sits inside the roller), got ",
           num(mag.depth + mag.block_height), " m"));
   const PrintConfig& pr = cfg.print;
-  require(pr.inflow_thickness < cfg.rollers.gap, "print.inflow_thickness",
-          cat("must be < rollers.gap = ", num(cfg.rollers.gap), " m, got ",
-              num(pr.inflow_thickness), " m"));
+  // Both supply layers enter through the window's upstream edge, where the gap is widest.
+  const double x_in = 0.5 * cfg.domain.width, r_i = cfg.rollers.imaging_radius,
+               r_d = cfg.rollers.drum_radius;
+  const double gap_in = cfg.rollers.gap + (r_d - std::sqrt(r_d * r_d - x_in * x_in)) +
+                        (r_i - std::sqrt(r_i * r_i - x_in * x_in));
+  require(
+      pr.inflow_thickness + pr.roller_inflow_thickness < gap_in, "print.inflow_thickness",
+      cat("inflow_thickness + roller_inflow_thickness must be < the gap at the window's "
+          "upstream edge = ",
+          num(gap_in), " m, got ", num(pr.inflow_thickness + pr.roller_inflow_thickness), " m"));
   require(pr.record_x > 0.0 && pr.record_x < 0.5 * cfg.domain.width, "print.record_x",
           cat("must be in (0, domain.width / 2 = ", num(0.5 * cfg.domain.width), ") m, got ",
               num(pr.record_x), " m"));
-  const TonerConfig& toner = cfg.toner;
   require(toner.cluster == ClusterShape::single || open_unit.contains(toner.centre_distance_ratio),
           "toner.centre_distance_ratio",
           cat("must be in (0, 1] for cluster = ", write(toner.cluster), ", got ",
               num(toner.centre_distance_ratio)));
-  const double diameter = 2.0 * toner.radius_mean * (1.0 + toner.radius_spread);
   require(toner.fill_height > diameter, "toner.fill_height",
           cat("must be > 2 radius_mean (1 + radius_spread) = ", num(diameter),
               " m (the largest sphere diameter), got ", num(toner.fill_height), " m"));
@@ -548,7 +589,10 @@ std::string emit(const Config& cfg, bool commented, std::string_view header) {
 
 }  // namespace
 
-Config load_config(std::string_view toml_text, std::string_view source_name) {
+namespace {
+
+/// load_config on text that shield_toml_text has made safe for the parser.
+Config load_shielded(std::string_view toml_text, std::string_view source_name, const Config& base) {
   toml::table doc;
   try {
     doc = toml::parse(toml_text, source_name);
@@ -558,11 +602,13 @@ Config load_config(std::string_view toml_text, std::string_view source_name) {
                          ", column ", std::to_string(at.column), ": ", e.description()));
   }
   check_layout(doc, "", source_name);
-  Config cfg;
+  Config cfg = base;
   for_each_table([&](const auto& table) {
     const toml::node* node = toml::at_path(doc, table.path).node();
     if (node == nullptr) return;
-    for (auto&& [key, value] : *node->as_table()) {
+    for (auto&& entry : *node->as_table()) {  // no structured binding: clang 14 can't capture one
+      const toml::key& key = entry.first;
+      const toml::node& value = entry.second;
       const auto f = std::find_if(table.fields.begin(), table.fields.end(),
                                   [&](const auto& field) { return field.key == key.str(); });
       if (f == table.fields.end()) {
@@ -578,7 +624,17 @@ Config load_config(std::string_view toml_text, std::string_view source_name) {
   return cfg;
 }
 
-Config load_config_file(const std::string& path) {
+}  // namespace
+
+Config load_config(std::string_view toml_text, std::string_view source_name, const Config& base) {
+  try {
+    return load_shielded(shield_toml_text(toml_text, source_name), source_name, base);
+  } catch (const InputError& e) {  // messages quote the text: give it its own characters back
+    throw InputError(unshield_toml_text(e.what()));
+  }
+}
+
+Config load_config_file(const std::string& path, const Config& base) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a config file");
@@ -586,7 +642,7 @@ Config load_config_file(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open the config file");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw InputError(path + ": cannot read the config file");
-  return load_config(text, path);
+  return load_config(text, path, base);
 }
 
 Config load_config_or_default(const std::string& path) {

@@ -13,11 +13,12 @@
 
 namespace tonerdem {
 
-/// Parses `toml_text` (named `source_name` in messages) over the defaults of Config{}.
-Config load_config(std::string_view toml_text, std::string_view source_name);
+/// Parses `toml_text` (named `source_name` in messages) over `base` (default: Config{}).
+Config load_config(std::string_view toml_text, std::string_view source_name,
+                   const Config& base = Config{});
 
 /// Reads the file at `path` (an unreadable file is an InputError naming it), then load_config.
-Config load_config_file(const std::string& path);
+Config load_config_file(const std::string& path, const Config& base = Config{});
 
 /// The file's configuration, or the embedded default when `path` is empty (the CLI's --config).
 Config load_config_or_default(const std::string& path);

@@ -92,6 +92,7 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
                                 std::uint64_t step) {
   const ElectricConfig& e = setup_.electric_params;
   const std::size_t n = p.body_count();
+  if (n == 0) return;
   if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts, box);
   for (auto* v : {&gap_, &tangential_, &radius_, &capacitance_, &leak_, &delta_v_}) v->resize(n);
   nearest_.resize(n);

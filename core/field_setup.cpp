@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/field_map_io.hpp"
@@ -11,6 +12,8 @@ namespace tonerdem {
 namespace {
 
 namespace mag = kernels::magnetic;
+
+constexpr double kMaxKnifeNodes = 1e7;  // 64 bytes each in the FieldMap
 
 mag::MagnetizationLaw to_kernel(MagnetizationCurve c) {
   switch (c) {
@@ -32,13 +35,20 @@ mag::FieldMap tabulate_knife(const MagnetConfig& m, const NipGeometry& g) {
   const double half = std::max(std::fabs(g.x_min), std::fabs(g.x_max));
   const double sag =
       g.imaging_radius - std::sqrt(g.imaging_radius * g.imaging_radius - half * half);
+  const double nx = std::ceil((g.x_max - g.x_min + 2 * margin) / m.map_spacing) + 1;
+  const double ny = std::ceil((g.gap + sag + 2 * margin) / m.map_spacing) + 1;
+  if (!(nx * ny <= kMaxKnifeNodes)) {
+    std::ostringstream s;
+    s << "magnet.map_spacing = " << m.map_spacing << " m: tabulating the knife over domain.width "
+      << "and rollers.gap would take " << nx * ny << " nodes, at most 1e7 are allowed";
+    throw InputError(s.str());
+  }
   mag::FieldMapGrid grid;
   grid.x0 = g.x_min - margin;
   grid.y0 = -sag - margin;
   grid.hx = grid.hy = m.map_spacing;
-  grid.nx =
-      static_cast<std::size_t>(std::ceil((g.x_max - g.x_min + 2 * margin) / m.map_spacing)) + 1;
-  grid.ny = static_cast<std::size_t>(std::ceil((g.gap + sag + 2 * margin) / m.map_spacing)) + 1;
+  grid.nx = static_cast<std::size_t>(nx);
+  grid.ny = static_cast<std::size_t>(ny);
   return mag::tabulate_field_map(grid, [&](mag::Vec2 p) {
     return mag::magnet_field(std::span<const mag::MagnetBlock>(&block, 1), p).b;
   });
@@ -46,9 +56,13 @@ mag::FieldMap tabulate_knife(const MagnetConfig& m, const NipGeometry& g) {
 
 mag::FieldMap load_map(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".csv") return load_field_map_csv(path);
-  if (ext == ".h5" || ext == ".hdf5") return load_field_map_hdf5(path);
-  throw InputError("magnet.map_file: '" + path + "' must end in .h5, .hdf5 or .csv");
+  if (ext != ".csv" && ext != ".h5" && ext != ".hdf5")
+    throw InputError("magnet.map_file: '" + path + "' must end in .h5, .hdf5 or .csv");
+  try {
+    return ext == ".csv" ? load_field_map_csv(path) : load_field_map_hdf5(path);
+  } catch (const InputError& e) {
+    throw InputError(std::string("magnet.map_file: ") + e.what());
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "core/analysis/coverage.hpp"
 #include "core/config.hpp"
 #include "core/print_scenario.hpp"
+#include "core/simulation.hpp"
 
 namespace tonerdem {
 
@@ -18,12 +19,21 @@ struct LinePrintResult {
   std::uint64_t inflow_particles = 0;
 };
 
-/// Optional observers of a print: progress(fraction) now and then; snapshot(store) once, at the
-/// first step at or after snapshot_time.
+/// Where a running print stands (for a progress display).
+struct PrintProgress {
+  double fraction = 0.0, elapsed_s = 0.0, particle_steps = 0.0;
+  std::size_t bodies = 0;
+};
+
+/// Optional observers of a print: progress(state) now and then; snapshot(store) once, at the
+/// first step at or after snapshot_time; observe(sim) after the initial state and every
+/// observe_every steps (trajectories).
 struct LinePrintHooks {
-  std::function<void(double)> progress;
+  std::function<void(const PrintProgress&)> progress;
   double snapshot_time = 0.0;
   std::function<void(const ParticleStore&)> snapshot;
+  std::uint64_t observe_every = 0;
+  std::function<void(const Simulation&)> observe;
 };
 
 /// Runs member `member` (its own inflow stream).

@@ -26,7 +26,7 @@ void SnapshotRecorder::record(const Simulation& sim) {
   char group[32];
   std::snprintf(group, sizeof group, "/snapshots/%06zu", snapshots_.size());
   const std::size_t n = p.sphere_total();
-  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), omega(n);
+  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), charge(n);
   std::vector<std::uint32_t> body_id(n);
   for (std::size_t i = 0; i < n; ++i) {
     pos[3 * i] = p.sx[i];
@@ -34,6 +34,7 @@ void SnapshotRecorder::record(const Simulation& sim) {
     vel[3 * i] = p.svx[i];
     vel[3 * i + 1] = p.svy[i];
     body_id[i] = p.body_id[p.owner[i]];
+    charge[i] = p.charge[p.owner[i]];
   }
   const std::string g = group;
   file_.write_matrix(g + "/position", pos, n, 3);
@@ -42,15 +43,16 @@ void SnapshotRecorder::record(const Simulation& sim) {
   file_.write(g + "/angular_velocity", p.somega);
   file_.write(g + "/sphere_id", p.sphere_id);
   file_.write(g + "/body_id", body_id);
+  file_.write(g + "/charge", charge);
   file_.set_attribute(g, "time", sim.time());
   file_.set_attribute(g, "step", static_cast<std::int64_t>(sim.step_count()));
   snapshots_.push_back({sim.time(),
                         g,
                         n,
-                        {"radius", "angular_velocity", "sphere_id", "body_id"},
+                        {"radius", "angular_velocity", "sphere_id", "body_id", "charge"},
                         {"velocity"},
                         {io::XdmfNumber::Float64, io::XdmfNumber::Float64, io::XdmfNumber::UInt32,
-                         io::XdmfNumber::UInt32}});
+                         io::XdmfNumber::UInt32, io::XdmfNumber::Float64}});
 }
 
 void SnapshotRecorder::write_xdmf(const std::string& xmf_path, const std::string& h5_name) const {

@@ -1,7 +1,8 @@
 #pragma once
 // Observers: read the Simulation after a step and record into the run's HDF5 file.
 //   DiagnosticsRecorder  -> /timeseries (time, energy, contacts, overlap)
-//   SnapshotRecorder     -> /snapshots/NNNNNN (sphere positions, velocities, radius, IDs) and
+//   SnapshotRecorder     -> /snapshots/NNNNNN (sphere positions, velocities, radius, IDs, the
+//                           charge of the sphere's particle [C]) and
 //                           the XDMF sidecar that lets ParaView open them
 #include <string>
 #include <vector>

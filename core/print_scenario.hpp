@@ -1,13 +1,14 @@
 #pragma once
-// The DI-unit nip printing a line (docs/PHYSICS.md §9): toner enters on the DI-drum as a layer of
-// given thickness and packing moving with the drum surface, the magnet in the imaging roller pulls
-// it across the gap, the track is on voltage while the line is printed, and a recorder downstream
+// The DI-unit nip printing a line (docs/PHYSICS.md §8): toner enters on the DI-drum (and on the
+// imaging roller) as layers moving with the surfaces, the magnet in the imaging roller pulls it
+// across the gap, the track is on voltage while the line is printed, and a recorder downstream
 // of the nip records which stretches of the drum leave it covered with toner.
 #include <cstdint>
 #include <vector>
 
 #include "core/analysis/coverage.hpp"
 #include "core/config.hpp"
+#include "core/inflow.hpp"
 #include "core/settling_scenario.hpp"
 
 namespace tonerdem {
@@ -19,35 +20,14 @@ struct PrintPlan {
   double line_length = 0.0;                ///< pixels * 25.4 mm / dpi [m]
   double record_x = 0.0;                   ///< [m]
   double duration = 0.0;  ///< until the line's end and a tail passed the recorder [s]
-  /// Drum positions p = v_d t - x of the coverage curve: the line spans [v_d t_on, v_d t_off)
-  /// plus a margin of half a line length on either side.
+  /// Drum positions p = v_d t - x of the coverage curve: from 0 (the drum at the nip at t = 0)
+  /// to v_d t_off plus a margin of half a line length, at most 100 um; the track is on for
+  /// [v_d t_on, v_d t_off).
   double curve_x0 = 0.0;
   std::size_t curve_bins = 0;
 };
 
 PrintPlan plan_print(const Config& c);
-
-/// The inflow of toner on the DI-drum: slabs of the drum layer entering at the upstream edge of the
-/// window each time the drum has advanced one slab length. Each slab's random draws come from its
-/// own counter-based stream (seed, member, slab index), so a member's inflow is reproducible.
-class DrumInflow {
- public:
-  DrumInflow(const Config& c, std::uint64_t member);
-  /// Places the drum layer over [x_lo, x_hi) (without overlapping the spheres already there).
-  void fill(ParticleStore& p, double x_lo, double x_hi);
-  /// The number of slabs due by time t (the initial fill excluded).
-  std::uint64_t slabs_due(double t) const;
-  /// Adds the next slab at the upstream edge.
-  void add_slab(ParticleStore& p);
-  std::uint64_t slabs_added() const { return slabs_; }
-  std::uint64_t particles_added() const { return particles_; }
-
- private:
-  Config c_;
-  std::uint64_t member_;
-  double slab_ = 0.0, x_in_ = 0.0;
-  std::uint64_t slabs_ = 0, streams_ = 0, particles_ = 0;
-};
 
 /// Records, for each toner particle that crosses x = record_x while on the drum, its footprint in
 /// drum positions p = v_d t - x.
@@ -63,8 +43,15 @@ class CoverageRecorder {
   std::vector<analysis::Interval> footprints_;
 };
 
-/// The simulation set-up of a print for ensemble member `member` (rollers, fields with the print
-/// schedule, the initial drum layer upstream of the nip).
-Scenario build_print_scenario(const Config& c, const PrintPlan& plan, DrumInflow& inflow);
+/// The toner supply of one member: the DI-drum's layer and the imaging roller's.
+struct PrintSupply {
+  PrintSupply(const Config& c, std::uint64_t member)
+      : drum(c, InflowSurface::drum, member), roller(c, InflowSurface::imaging_roller, member) {}
+  LayerInflow drum, roller;
+};
+
+/// The simulation set-up of a print (rollers, fields with the print schedule, both supply layers
+/// upstream of the nip).
+Scenario build_print_scenario(const Config& c, const PrintPlan& plan, PrintSupply& supply);
 
 }  // namespace tonerdem

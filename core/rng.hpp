@@ -14,6 +14,7 @@ enum class RngPurpose : std::uint64_t {
   radius = 2,
   orientation = 3,
   velocity = 4,
+  roller_placement = 5,
   bootstrap = 0x626f6f74,  // "boot": the resampling of ensemble members
 };
 

@@ -143,8 +143,10 @@ void plot_particles(const std::string& png, const ParticleFigure& f) {
   Extent vs;
   for (double v : f.value) vs.add(v);
   Range vr = vs.empty() ? Range{0.0, 1.0} : Range{vs.lo, vs.hi};
-  if (map == ColorMap::diverging && !vs.empty())
-    vr = {-std::max(std::abs(vs.lo), std::abs(vs.hi)), std::max(std::abs(vs.lo), std::abs(vs.hi))};
+  if (map == ColorMap::diverging && !vs.empty()) {
+    const double v = std::max(std::abs(vs.lo), std::abs(vs.hi));
+    vr = v > 0.0 ? Range{-v, v} : Range{-1.0, 1.0};  // all zero: a unit scale, not a denormal one
+  }
   if (std::isfinite(f.value_min)) vr.lo = f.value_min;
   if (std::isfinite(f.value_max)) vr.hi = f.value_max;
   if (!(vr.hi > vr.lo)) vr = Extent{vr.lo, vr.hi}.padded(0.0);

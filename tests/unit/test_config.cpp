@@ -49,7 +49,7 @@ TEST_CASE("the default config text comments every one of the 88 keys", "[config]
     }
     previous = line;
   }
-  REQUIRE(keys == 88);
+  REQUIRE(keys == 90);
 }
 
 TEST_CASE("a file overrides only the keys it gives; integers are accepted for floats", "[config]") {
@@ -72,7 +72,7 @@ TEST_CASE("to_toml round-trips a modified config bitwise", "[config]") {
   c.simulation.integrator = tonerdem::IntegratorKind::newmark_explicit;
   c.simulation.seed = std::numeric_limits<std::uint64_t>::max();  // beyond TOML's int64
   c.simulation.skin = std::nextafter(1e-6, 1.0);
-  c.domain.width = 3.0;  // integral value
+  c.rollers.drum_radius = 3.0;  // integral value
   c.domain.gravity = {-0.0, 1e300};
   c.rollers.imaging_surface_speed = -0.123456789012345678;
   c.rollers.drum_surface_speed = 5e-324;  // still finite

@@ -29,7 +29,8 @@ TEST_CASE("the print plan: line length from pixels and resolution, the schedule"
   const PrintPlan p = plan_print(c);
   CHECK(p.line_length == Approx(4 * 25.4e-3 / 600).epsilon(1e-15));  // 169.33 um
   CHECK(p.track_off - p.track_on == Approx(p.line_length / c.rollers.drum_surface_speed));
-  CHECK(p.curve_x0 == Approx(p.drum_speed * p.track_on - 0.5 * p.line_length));
+  CHECK(p.curve_x0 == 0.0);  // from the drum at the nip at t = 0
+  CHECK(p.curve_x0 + p.curve_bins * c.print.coverage_bin >= p.drum_speed * p.track_off);
   CHECK(p.duration > p.track_off + p.record_x / p.drum_speed);
 }
 
