@@ -14,6 +14,15 @@ namespace mag = kernels::magnetic;
 
 }  // namespace
 
+double drum_attraction(const ElectricConfig& e, const kernels::SpherePlaneForceTable& table,
+                       double r, double g, double dv) {
+  if (!(g < e.range) || dv == 0.0) return 0.0;
+  if (g <= 0.0)
+    return e.bulk_force_factor * e.layer_permittivity * kernels::kEpsilon0 * e.footprint * r * r *
+           dv * dv / (e.layer_thickness * e.layer_thickness);
+  return table.force(r, g + e.layer_thickness / e.layer_permittivity, dv);
+}
+
 FieldPhysics::FieldPhysics(FieldSetup setup) : setup_(std::move(setup)) {
   if (setup_.magnet) mag::validate_magnetization(setup_.magnetization);
 }
@@ -130,15 +139,10 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
   kernels::update_charges(n, p.path_resistance.data(), capacitance_.data(), leak_.data(),
                           drum_voltage(t), dt, p.charge.data(), delta_v_.data());
   // Force towards the drum: bulk form on touching particles, sphere-plane form within range.
-  const double eps_layer = e.layer_permittivity * kernels::kEpsilon0;
-  const double d_equiv = e.layer_thickness / e.layer_permittivity;  // air-equivalent layer
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (capacitance_[i] == 0.0 || delta_v_[i] == 0.0) continue;
-    const double r = radius_[i], dv = delta_v_[i];
-    const double f = gap_[i] <= 0.0 ? e.bulk_force_factor * eps_layer * e.footprint * r * r * dv *
-                                          dv / (e.layer_thickness * e.layer_thickness)
-                                    : sphere_plane_.force(r, gap_[i] + d_equiv, dv);
+    const double f = drum_attraction(e, sphere_plane_, radius_[i], gap_[i], delta_v_[i]);
     const std::uint32_t s = nearest_[i];
     const double ux = setup_.drum_cx - p.sx[s], uy = setup_.drum_cy - p.sy[s];
     const double inv = 1.0 / std::sqrt(ux * ux + uy * uy);

@@ -23,6 +23,13 @@
 
 namespace tonerdem {
 
+/// The electric force towards the drum on a particle coupled to it (radius r of its sphere nearest
+/// the drum, surface gap g, potential difference dv): the bulk form eq. 6.10 (times
+/// bulk_force_factor) when touching (g <= 0), the sphere-plane force at g + d_l/eps_r (the layer's
+/// air-equivalent thickness) within electric.range, 0 beyond it.
+double drum_attraction(const ElectricConfig& e, const kernels::SpherePlaneForceTable& table,
+                       double r, double g, double dv);
+
 struct FieldSetup {
   std::optional<kernels::magnetic::FieldMap> magnet;  ///< B_m of the magnet; none: no magnet
   kernels::magnetic::MagnetizationParams magnetization;

@@ -13,22 +13,7 @@
 #include "kernels/magnetic/magnetization.hpp"
 
 namespace tonerdem {
-namespace {
-
 namespace mag = kernels::magnetic;
-
-/// The electric force towards the drum of FieldPhysics::add_electric on a coupled particle of
-/// radius r at surface gap g from the drum, potential difference dv.
-double electric_force(const ElectricConfig& e, const kernels::SpherePlaneForceTable& table,
-                      double r, double g, double dv) {
-  if (!(g < e.range) || dv == 0.0) return 0.0;
-  if (g <= 0.0)  // bulk form (eq. 6.10)
-    return e.bulk_force_factor * e.layer_permittivity * kernels::kEpsilon0 * e.footprint * r * r *
-           dv * dv / (e.layer_thickness * e.layer_thickness);
-  return table.force(r, g + e.layer_thickness / e.layer_permittivity, dv);
-}
-
-}  // namespace
 
 ForceMap make_force_map(const Config& c, const std::optional<FieldSetup>& fields,
                         const ForceMapSize& size) {
@@ -82,7 +67,7 @@ ForceMap make_force_map(const Config& c, const std::optional<FieldSetup>& fields
         magnet = f[0] * ux + f[1] * uy;
       }
       const double electric =
-          fields->electric ? electric_force(fields->electric_params, table, r, gap, m.voltage)
+          fields->electric ? drum_attraction(fields->electric_params, table, r, gap, m.voltage)
                            : 0.0;
       m.on[k] = magnet + electric;
       m.off[k] = magnet;  // 0 V: no potential difference, no electric force
