@@ -16,6 +16,7 @@
 #include "core/figures.hpp"
 #include "core/line_print.hpp"
 #include "core/observers.hpp"
+#include "core/run.hpp"
 
 namespace tonerdem::cli {
 namespace {
@@ -62,8 +63,7 @@ void run_print(const PrintOptions& o) {
   std::optional<SnapshotRecorder> frames;
   if (!o.trajectory.empty()) {
     file.emplace(io::Hdf5File::create(o.trajectory));
-    file->set_attribute("/config", "toml", to_toml(c));
-    file->set_attribute("/provenance", "scenario", std::string("line print"));
+    write_provenance(*file, c, o.threads, "line print");
     file->set_attribute("/provenance", "member", static_cast<std::int64_t>(o.member));
     frames.emplace(*file);
     hooks.observe_every = std::max<std::uint64_t>(

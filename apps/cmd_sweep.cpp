@@ -66,15 +66,15 @@ void write_plot(const std::string& path, const std::string& key,
   f.x_label = key;
   f.y_label = "10-90% edge width (µm)";
   plot::Series front{"front edge", {}, {}, {}}, back{"back edge", {}, {}, {}};
+  const auto add = [](plot::Series& series, double value, const analysis::ConfidenceInterval& ci) {
+    series.x.push_back(value);
+    series.y.push_back(0.5 * (ci.lower + ci.upper));
+    series.y_error.push_back(0.5 * (ci.upper - ci.lower));
+  };
   for (const SweepRow& r : rows) {
     if (!r.ensemble.sharpness) continue;
-    const analysis::BootstrapResult& s = *r.ensemble.sharpness;
-    front.x.push_back(r.value);
-    front.y.push_back(0.5 * (s.front_um.lower + s.front_um.upper));
-    front.y_error.push_back(0.5 * (s.front_um.upper - s.front_um.lower));
-    back.x.push_back(r.value);
-    back.y.push_back(0.5 * (s.back_um.lower + s.back_um.upper));
-    back.y_error.push_back(0.5 * (s.back_um.upper - s.back_um.lower));
+    add(front, r.value, r.ensemble.sharpness->front_um);
+    add(back, r.value, r.ensemble.sharpness->back_um);
   }
   f.series = {front, back};
   plot::plot_series(path, f);
@@ -92,8 +92,7 @@ void run(const SweepOptions& o) {
     return (std::filesystem::path(o.output_dir) / ("value_" + std::to_string(i) + ".h5")).string();
   };
   const std::vector<SweepRow> rows = run_sweep(base, o.key, o.values, eo, [&](const SweepRow& r) {
-    const Config c = with_value(base, o.key, r.value);
-    const EnsembleSlice slice{to_toml(c), 0, eo.members, eo.members};
+    const EnsembleSlice slice{to_toml(r.config), 0, eo.members, eo.members};
     write_ensemble_file(file_of(index++), slice, r.ensemble.members, eo.workers, 1, &r.ensemble);
     if (!o.quiet)
       std::fprintf(stderr, "[sweep] %s = %g: %s\n", o.key.c_str(), r.value, describe(r).c_str());

@@ -15,22 +15,22 @@
 namespace tonerdem {
 namespace {
 
-void write_provenance(io::Hdf5File& f, const Config& c, int threads) {
-  f.set_attribute("/provenance", "version", std::string(provenance::version));
-  f.set_attribute("/provenance", "git_hash", std::string(provenance::git_hash));
-  f.set_attribute("/provenance", "build_type", std::string(provenance::build_type));
-  f.set_attribute("/provenance", "seed", static_cast<std::int64_t>(c.simulation.seed));
-  f.set_attribute("/provenance", "threads", static_cast<std::int64_t>(threads));
-  f.set_attribute("/provenance", "scenario", std::string("settling"));
-  f.set_attribute("/config", "toml", to_toml(c));
-}
-
 /// Steps between recordings for an interval in simulated time (at least 1).
 std::uint64_t every(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
 }
 
 }  // namespace
+
+void write_provenance(io::Hdf5File& f, const Config& c, int threads, const std::string& scenario) {
+  f.set_attribute("/provenance", "version", std::string(provenance::version));
+  f.set_attribute("/provenance", "git_hash", std::string(provenance::git_hash));
+  f.set_attribute("/provenance", "build_type", std::string(provenance::build_type));
+  f.set_attribute("/provenance", "seed", static_cast<std::int64_t>(c.simulation.seed));
+  f.set_attribute("/provenance", "threads", static_cast<std::int64_t>(threads));
+  f.set_attribute("/provenance", "scenario", scenario);
+  f.set_attribute("/config", "toml", to_toml(c));
+}
 
 RunSummary run_settling(const Config& c, const RunOptions& o) {
   omp_set_num_threads(o.threads);
@@ -40,7 +40,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   Simulation sim(std::move(sc.particles), std::move(sc.setup));  // validates dt before any output
 
   io::Hdf5File file = io::Hdf5File::create(o.output);
-  write_provenance(file, c, o.threads);
+  write_provenance(file, c, o.threads, "settling");
   DiagnosticsRecorder diagnostics(file);
   SnapshotRecorder snapshots(file);
 

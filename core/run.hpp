@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/config.hpp"
+#include "core/io/hdf5_file.hpp"
 
 namespace tonerdem {
 
@@ -22,5 +23,10 @@ struct RunSummary {
 /// Runs the settling demo. The HDF5 file appears under its final name only when the run completes
 /// (a failed run leaves `<output>.partial`).
 RunSummary run_settling(const Config& config, const RunOptions& options);
+
+/// The /provenance attributes (version, git hash, build type, seed, threads, scenario) and the
+/// resolved configuration (/config toml) of a result file.
+void write_provenance(io::Hdf5File& file, const Config& config, int threads,
+                      const std::string& scenario);
 
 }  // namespace tonerdem

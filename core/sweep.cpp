@@ -28,7 +28,7 @@ std::vector<SweepRow> run_sweep(const Config& base, const std::string& key,
   for (double v : values) configs.push_back(with_value(base, key, v));
   std::vector<SweepRow> rows;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    rows.push_back({values[i], run_ensemble(configs[i], o)});
+    rows.push_back({values[i], configs[i], run_ensemble(configs[i], o)});
     if (done) done(rows.back());
   }
   return rows;

@@ -12,6 +12,7 @@ namespace tonerdem {
 
 struct SweepRow {
   double value = 0.0;
+  Config config;            ///< the base with the key set to value
   EnsembleResult ensemble;  ///< its sharpness is empty when the fits failed (reason in it)
 };
 
