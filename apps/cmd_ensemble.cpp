@@ -3,9 +3,12 @@
 // sharpness; tonerdem analyze: the same analysis from an ensemble file.
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <regex>
+#include <set>
 #include <stdexcept>
 
 #include "apps/commands.hpp"
@@ -55,26 +58,44 @@ void apply_members(const std::string& arg, EnsembleRequest& rq) {
   }
 }
 
+/// Test hook (tests/cli/test_ensemble_cli.cpp): TONERDEM_TEST_FAULT_MEMBERS="K1,K2,..." makes
+/// those members fail with a real NumericalFault, by checking every step against an overlap limit
+/// of 1e-9 radii that their first contact exceeds. Nothing when unset.
+std::function<void(std::size_t, Config&)> fault_injection() {
+  const char* env = std::getenv("TONERDEM_TEST_FAULT_MEMBERS");
+  if (env == nullptr || *env == '\0') return {};
+  std::set<std::size_t> members;
+  const std::string text = env;
+  const std::regex item(R"(([0-9]{1,9}))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator();
+       ++it)
+    members.insert(std::stoul((*it)[1]));
+  return [members](std::size_t k, Config& c) {
+    if (!members.contains(k)) return;
+    c.health.check_interval = 1;
+    c.health.max_overlap_fraction = 1e-9;
+  };
+}
+
 void summarize(const EnsembleOutcome& out, const EnsembleCliOptions& o, const std::string& path,
                int ranks) {
   const EnsembleSlice& s = out.slice;
   if (s.complete()) {
     const EnsembleResult& r = *out.aggregate;
-    if (!r.sharpness)
-      throw std::runtime_error("the members are saved in " + path +
-                               ", but their coverage could not be analysed: " + r.analysis_error);
-    std::vector<analysis::CoverageCurve> curves;
-    for (const LinePrintResult& m : r.members) curves.push_back(m.coverage);
-    const std::string png = report_ensemble(path, curves, *r.sharpness, o.json);
+    if (!r.sharpness) analysis_failed(r.members, path, r.analysis_error);
+    const std::string png = report_ensemble(path, r.members, *r.sharpness, o.json);
     if (o.json) return;
-    std::printf("%zu members, results: %s, picture: %s\n", s.size(), path.c_str(), png.c_str());
+    std::printf("%zu members (%zu failed), results: %s, picture: %s\n", s.size(), r.failed.size(),
+                path.c_str(), png.c_str());
   } else if (o.json) {
-    std::printf("{\"first_member\": %zu, \"last_member\": %zu, \"ensemble_members\": %zu}\n",
-                s.first, s.last, s.total);
+    std::printf(
+        "{\"first_member\": %zu, \"last_member\": %zu, \"ensemble_members\": %zu, "
+        "\"failed_members\": %zu}\n",
+        s.first, s.last, s.total, out.failed);
     return;
   } else {
-    std::printf("%s in %s: merge the slices with `tonerdem merge`\n", s.describe().c_str(),
-                path.c_str());
+    std::printf("%s in %s (%zu failed): merge the slices with `tonerdem merge`\n",
+                s.describe().c_str(), path.c_str(), out.failed);
   }
   if (out.computed > 0)
     std::printf("%zu computed in %.1f s (%.3g particle-steps/s, %d workers x %d ranks)\n",
@@ -90,8 +111,11 @@ void run(const EnsembleCliOptions& o) {
   if (!rq.resume) apply_members(o.members, rq);
   rq.workers = o.workers;
   rq.progress = !o.quiet && !o.json;
-  const SignalStop signals;
+  const SignalStop signals(
+      "\ntonerdem: stopping once the running members are saved (signal again to abandon them)\n",
+      "\ntonerdem: running members abandoned; the finished ones are saved\n");
   rq.stop = [&signals] { return signals.signal() != 0; };
+  rq.member_config = fault_injection();
   const std::unique_ptr<ProcessGroup> group = process_group();
   const EnsembleOutcome out = run_ensemble_job(rq, *group);
   if (group->rank() != 0) return;
@@ -139,18 +163,22 @@ void register_ensemble(CLI::App& app) {
                 "analyse members 0..N-1 only (an ensemble of N: members do not depend on N)")
       ->check(CLI::Range(std::size_t{2}, std::numeric_limits<std::size_t>::max()));
   a->callback([file, json, first] {
-    const EnsembleFile f = read_ensemble_file(*file);
+    EnsembleFile f = read_ensemble_file(*file);
     if (!f.slice.complete())
       throw InputError(*file + " holds " + f.slice.describe() +
                        ": merge the slices first (tonerdem merge)");
-    std::vector<analysis::CoverageCurve> members;
-    for (const LinePrintResult& m : f.members) members.push_back(m.coverage);
+    std::vector<LinePrintResult>& members = f.members;
     if (*first > members.size())
       throw InputError(*file + " holds " + std::to_string(members.size()) + " members, not " +
                        std::to_string(*first));
     if (*first > 0) members.resize(*first);
+    const std::vector<analysis::CoverageCurve> curves = finished_curves(members);
+    if (curves.size() < 2 && curves.size() < members.size())
+      analysis_failed(members, *file,
+                      "only " + std::to_string(curves.size()) + " of " +
+                          std::to_string(members.size()) + " members finished");
     const Config stored = load_config(f.slice.config_toml, *file);
-    const analysis::BootstrapResult s = analyse_members(members, stored.simulation.seed, 1000);
+    const analysis::BootstrapResult s = analyse_members(curves, stored.simulation.seed, 1000);
     const std::string png = report_ensemble(*file, members, s, *json);
     if (!*json) std::printf("picture: %s\n", png.c_str());
   });

@@ -23,15 +23,11 @@ void run(const MergeOptions& o) {
   const Config c = load_config(merged.slice.config_toml, o.slices.front());
   const EnsembleResult r = aggregate_ensemble(c, merged.members, 1000);
   write_ensemble_file(o.output, merged.slice, merged.members, 0, 0, &r);
-  if (!r.sharpness)
-    throw std::runtime_error("the members are saved in " + o.output +
-                             ", but their coverage could not be analysed: " + r.analysis_error);
-  std::vector<analysis::CoverageCurve> curves;
-  for (const LinePrintResult& m : r.members) curves.push_back(m.coverage);
-  const std::string png = report_ensemble(o.output, curves, *r.sharpness, o.json);
+  if (!r.sharpness) analysis_failed(r.members, o.output, r.analysis_error);
+  const std::string png = report_ensemble(o.output, r.members, *r.sharpness, o.json);
   if (!o.json)
-    std::printf("%zu members from %zu slices, results: %s, picture: %s\n", r.members.size(),
-                o.slices.size(), o.output.c_str(), png.c_str());
+    std::printf("%zu members (%zu failed) from %zu slices, results: %s, picture: %s\n",
+                r.members.size(), r.failed.size(), o.slices.size(), o.output.c_str(), png.c_str());
 }
 
 }  // namespace

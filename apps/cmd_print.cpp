@@ -1,4 +1,6 @@
-// tonerdem print: one line print (one ensemble member); prints the coverage summary.
+// tonerdem print: one line print (one ensemble member); prints the coverage summary. With
+// --checkpoint it saves its state now and then and on SIGINT/SIGTERM; --restart continues a saved
+// print bitwise as if it had not stopped.
 #include <omp.h>
 
 #include <algorithm>
@@ -11,12 +13,16 @@
 
 #include "apps/commands.hpp"
 #include "apps/config_choice.hpp"
+#include "apps/interrupt.hpp"
 #include "apps/json.hpp"
 #include "core/config_toml.hpp"
+#include "core/errors.hpp"
 #include "core/figures.hpp"
 #include "core/line_print.hpp"
 #include "core/observers.hpp"
+#include "core/resource_usage.hpp"
 #include "core/run.hpp"
+#include "tonerdem/provenance.hpp"
 
 namespace tonerdem::cli {
 namespace {
@@ -24,6 +30,9 @@ namespace {
 struct PrintOptions {
   ConfigChoice config;
   std::string snapshot, trajectory;
+  std::string checkpoint, restart;
+  double checkpoint_interval_s = 600.0;
+  std::uint64_t checkpoint_steps = 0;
   std::uint64_t member = 0;
   int threads = 1;
   double snapshot_time = -1.0;             ///< [s]; < 0: mid-line
@@ -31,16 +40,37 @@ struct PrintOptions {
   bool json = false, quiet = false;
 };
 
+/// The print to run: a fresh one, or the one saved in --restart's checkpoint.
+LinePrint start_print(const PrintOptions& o) {
+  if (o.restart.empty()) return LinePrint(o.config.load(), o.member);
+  LinePrint print = LinePrint::from_checkpoint(o.restart);
+  if (print.origin()->git_hash != provenance::git_hash)
+    std::fprintf(stderr,
+                 "tonerdem: warning: %s was written by tonerdem %s; this is %s: the continuation "
+                 "is bitwise the uninterrupted run only for the same code\n",
+                 o.restart.c_str(), print.origin()->git_hash.c_str(), provenance::git_hash);
+  return print;
+}
+
 void run_print(const PrintOptions& o) {
-  const Config c = o.config.load();
   omp_set_num_threads(o.threads);
-  const PrintPlan plan = plan_print(c);
+  LinePrint print = start_print(o);
+  const Config& c = print.config();
+  const PrintPlan& plan = print.plan();
+  const std::uint64_t member = print.member();
   LinePrintHooks hooks;
+  ResidentSet last_rss;  // at the last progress report, while the print's state is alive
   hooks.progress = [&](const PrintProgress& s) {
+    last_rss = resident_set();
     if (o.quiet) return;
-    std::fprintf(stderr, "\r[print] %5.1f%%  ETA %.0f s  %.3g particle-steps/s  %zu particles ",
-                 100.0 * s.fraction, s.elapsed_s * (1.0 - s.fraction) / s.fraction,
-                 s.particle_steps / s.elapsed_s, s.bodies);
+    const ResidentSet& rss = last_rss;
+    std::fprintf(stderr,
+                 "\r[print] %5.1f%%  step %llu  ETA %.0f s  %.3g particle-steps/s  %zu particles "
+                 "(+%llu -%llu)  RSS %.1f MiB, peak %.1f ",
+                 100.0 * s.fraction, static_cast<unsigned long long>(s.step),
+                 s.elapsed_s * (1.0 - s.fraction) / s.fraction, s.particle_steps / s.elapsed_s,
+                 s.bodies, static_cast<unsigned long long>(s.inflow_added),
+                 static_cast<unsigned long long>(s.removed), rss.current_mib(), rss.peak_mib());
   };
 
   if (!o.snapshot.empty()) {
@@ -53,7 +83,7 @@ void run_print(const PrintOptions& o) {
       char title[160];
       std::snprintf(title, sizeof title, "The nip at t = %.4g ms (line %.4g-%.4g ms), member %llu",
                     hooks.snapshot_time * 1e3, plan.track_on * 1e3, plan.track_off * 1e3,
-                    static_cast<unsigned long long>(o.member));
+                    static_cast<unsigned long long>(member));
       write_nip_snapshot_png(o.snapshot, p, c, title, view);
     };
   }
@@ -64,13 +94,32 @@ void run_print(const PrintOptions& o) {
   if (!o.trajectory.empty()) {
     file.emplace(io::Hdf5File::create(o.trajectory));
     write_provenance(*file, c, o.threads, "line print");
-    file->set_attribute("/provenance", "member", static_cast<std::int64_t>(o.member));
+    file->set_attribute("/provenance", "member", static_cast<std::int64_t>(member));
     frames.emplace(*file);
     hooks.observe_every = std::max<std::uint64_t>(
         1, static_cast<std::uint64_t>(std::llround(c.output.snapshot_interval / c.simulation.dt)));
     hooks.observe = [&](const Simulation& sim) { frames->record(sim); };
   }
-  const LinePrintResult r = run_line_print(c, o.member, hooks);
+  CheckpointPolicy checkpoints;
+  checkpoints.path = o.checkpoint.empty() ? o.restart : o.checkpoint;
+  checkpoints.every_steps = o.checkpoint_steps;
+  checkpoints.every_seconds = o.checkpoint_interval_s;
+  std::optional<SignalStop> signals;
+  if (!checkpoints.path.empty()) {
+    signals.emplace(
+        "\ntonerdem: writing the checkpoint after this step (signal again to abandon it)\n",
+        "\ntonerdem: abandoned; the last checkpoint is kept\n");
+    checkpoints.stop_requested = [&] { return signals->signal() != 0; };
+  }
+  LinePrintResult r;
+  try {
+    r = run_line_print(print, hooks, checkpoints);
+  } catch (const PrintStopped& e) {
+    throw Interrupted(std::string(e.what()) + "; continue with `tonerdem print --restart " +
+                          checkpoints.path + "`",
+                      128 + signals->signal());
+  }
+  if (!checkpoints.path.empty()) std::filesystem::remove(checkpoints.path);  // finished
   if (file) {
     file->commit();
     const std::filesystem::path h5(o.trajectory);
@@ -81,19 +130,41 @@ void run_print(const PrintOptions& o) {
   double covered = 0.0;
   for (double v : r.coverage.value) covered += v;
   const double covered_um = covered * c.print.coverage_bin * 1e6;
+  const bool accounting_ok = r.bodies_initial + r.inflow_added - r.bodies_removed == r.bodies_end;
+  ResidentSet rss = resident_set();  // the peak is the run's; the current value, the last report's
+  if (last_rss.current_bytes > 0) rss.current_bytes = last_rss.current_bytes;
   if (o.json) {
     JsonObject j;
-    j.add("member", static_cast<long>(o.member)).add("steps", static_cast<long>(r.steps));
+    char digest[17];
+    std::snprintf(digest, sizeof digest, "%016llx",
+                  static_cast<unsigned long long>(r.state_digest));
+    j.add("member", static_cast<long>(member)).add("steps", static_cast<long>(r.steps));
+    j.add("state_digest", std::string(digest));
     j.add("line_length_um", plan.line_length * 1e6).add("covered_um", covered_um);
     j.add("footprints", static_cast<long>(r.footprints)).add("wall_s", r.wall_seconds);
     j.add("particle_steps_per_s", r.particle_steps / r.wall_seconds);
+    j.add("particle_steps", r.particle_steps);
+    j.add("bodies_initial", static_cast<long>(r.bodies_initial));
+    j.add("inflow_added", static_cast<long>(r.inflow_added));
+    j.add("bodies_removed", static_cast<long>(r.bodies_removed));
+    j.add("bodies_end", static_cast<long>(r.bodies_end));
+    j.add_bool("accounting_ok", accounting_ok).add_bool("ids_unique", r.ids_unique);
+    j.add("rss_mib", rss.current_mib()).add("peak_rss_mib", rss.peak_mib());
     std::printf("%s\n", j.str().c_str());
   } else {
     std::printf("line print, member %llu: %llu steps in %.1f s (%.3g particle-steps/s)\n",
-                static_cast<unsigned long long>(o.member), static_cast<unsigned long long>(r.steps),
+                static_cast<unsigned long long>(member), static_cast<unsigned long long>(r.steps),
                 r.wall_seconds, r.particle_steps / r.wall_seconds);
     std::printf("line %.1f um; covered %.1f um of the drum (%zu particles recorded on the drum)\n",
                 plan.line_length * 1e6, covered_um, r.footprints);
+    std::printf(
+        "particles: %llu at t = 0 + %llu inflow - %llu outflow = %zu present (%s; IDs %s)\n",
+        static_cast<unsigned long long>(r.bodies_initial),
+        static_cast<unsigned long long>(r.inflow_added),
+        static_cast<unsigned long long>(r.bodies_removed), r.bodies_end,
+        accounting_ok ? "balanced" : "NOT BALANCED", r.ids_unique ? "unique" : "DUPLICATED");
+    std::printf("memory: resident %.1f MiB at the last progress report, peak %.1f MiB\n",
+                rss.current_mib(), rss.peak_mib());
   }
 }
 
@@ -114,9 +185,28 @@ void register_print(CLI::App& app) {
   c->add_option("--trajectory", o->trajectory,
                 "HDF5 file of snapshots every output.snapshot_interval, with an XDMF sidecar "
                 "(.xmf) for ParaView");
+  c->add_option("--checkpoint", o->checkpoint,
+                "checkpoint file, written every --checkpoint-interval and on SIGINT/SIGTERM "
+                "(default with --restart: the restart file); removed when the print finishes");
+  c->add_option("--checkpoint-interval", o->checkpoint_interval_s,
+                "wall seconds between checkpoints (0: none by time)")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  c->add_option("--checkpoint-steps", o->checkpoint_steps,
+                "also checkpoint every N steps (0: not by steps)");
+  c->add_option("--restart", o->restart,
+                "continue the print saved in this checkpoint (its configuration and member)");
   c->add_flag("--json", o->json, "print one JSON object");
   c->add_flag("--quiet", o->quiet, "no progress line");
-  c->callback([o] { run_print(*o); });
+  c->callback([o, c] {
+    if (!o->restart.empty())
+      for (const char* opt : {"--config", "--preset", "--member"})
+        if (c->count(opt) > 0)
+          throw InputError(std::string(opt) +
+                           " cannot be given with --restart: the checkpoint holds the print's "
+                           "configuration and member");
+    run_print(*o);
+  });
 }
 
 }  // namespace tonerdem::cli

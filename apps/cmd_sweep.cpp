@@ -107,6 +107,7 @@ void run(const SweepOptions& o) {
       JsonObject j;
       j.add("value", rows[i].value).add("file", file_of(i));
       j.add("members", static_cast<long>(rows[i].ensemble.members.size()));
+      j.add("failed_members", static_cast<long>(rows[i].ensemble.failed.size()));
       if (const auto& s = rows[i].ensemble.sharpness) {
         j.add("edge_front_um", s->estimate.front.sharpness_um());
         j.add("edge_back_um", s->estimate.back.sharpness_um());

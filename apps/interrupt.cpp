@@ -12,6 +12,7 @@ namespace {
 
 // The one piece of global state: a signal handler can reach nothing else.
 std::atomic<int> received{0};
+std::atomic<const char*> first_message{""}, second_message{""};
 static_assert(std::atomic<int>::is_always_lock_free, "the handler needs a lock-free flag");
 
 void say(const char* text) {
@@ -22,17 +23,19 @@ void say(const char* text) {
 extern "C" void on_signal(int sig) {
   int none = 0;
   if (received.compare_exchange_strong(none, sig)) {
-    say("\ntonerdem: stopping once the running members are saved (signal again to abandon them)\n");
+    say(first_message.load());
     return;
   }
-  say("\ntonerdem: running members abandoned; the finished ones are saved\n");
+  say(second_message.load());
   ::_exit(128 + sig);
 }
 
 }  // namespace
 
-SignalStop::SignalStop() {
+SignalStop::SignalStop(const char* on_first, const char* on_second) {
   received = 0;
+  first_message = on_first;
+  second_message = on_second;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);

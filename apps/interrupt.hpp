@@ -1,8 +1,9 @@
 #pragma once
-// SIGINT and SIGTERM during a long job (the ensemble): the first asks the job to stop (no further
-// member starts; the running ones finish and are saved), a second ends the process at once with
-// status 128 + signal (the saved members are safe: each is a complete file). A job that stopped
-// throws Interrupted; main prints its message and exits with its status.
+// SIGINT and SIGTERM during a long job: the first asks the job to stop (an ensemble starts no
+// further member and saves the running ones; a print writes its checkpoint after the current
+// step), a second ends the process at once with status 128 + signal (what was saved is safe: each
+// file is complete). A job that stopped throws Interrupted; main prints its message and exits with
+// its status.
 #include <signal.h>
 
 #include <stdexcept>
@@ -13,7 +14,8 @@ namespace tonerdem::cli {
 /// The handlers, installed while an object lives (one at a time).
 class SignalStop {
  public:
-  SignalStop();
+  /// `on_first` and `on_second` are written to stderr when the signals arrive (static strings).
+  SignalStop(const char* on_first, const char* on_second);
   ~SignalStop();
   SignalStop(const SignalStop&) = delete;
   SignalStop& operator=(const SignalStop&) = delete;

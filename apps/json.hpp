@@ -36,6 +36,8 @@ class JsonObject {
     }
     return raw(key, list + "]");
   }
+  /// true or false (a separate name: an add(bool) overload would make add(key, int) ambiguous).
+  JsonObject& add_bool(const std::string& key, bool v) { return raw(key, v ? "true" : "false"); }
   std::string str() const { return "{" + body_ + "}"; }
 
  private:

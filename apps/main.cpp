@@ -1,4 +1,6 @@
 // tonerdem: the command line. Subcommands register themselves (apps/commands.hpp).
+#include <unistd.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -28,6 +30,11 @@ int main(int argc, char** argv) {
   } catch (const tonerdem::InputError& e) {
     std::fprintf(stderr, "tonerdem: error: %s\n", e.what());
     return 2;
+  } catch (const tonerdem::NumericalFault& e) {  // a blow-up (docs/robustness.md)
+    // Past a progress line on a terminal.
+    if (::isatty(STDERR_FILENO)) std::fputc('\n', stderr);
+    std::fprintf(stderr, "tonerdem: numerical fault: %s\n", e.what());
+    return tonerdem::kNumericalFaultExitStatus;
   } catch (const tonerdem::cli::Interrupted& e) {
     std::fprintf(stderr, "tonerdem: interrupted: %s\n", e.what());
     return e.exit_status();

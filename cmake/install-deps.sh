@@ -9,7 +9,9 @@ packages=(
   libbenchmark-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libpng-dev python3
   libopenmpi-dev openmpi-bin
-  clang libomp-14-dev llvm  # the fuzz preset: libFuzzer, OpenMP for Clang, llvm-symbolizer
+  # The fuzz and tsan presets: Clang, its sanitizer and libFuzzer runtimes (libclang-rt-14-dev, only
+  # recommended by clang), LLVM's libomp with the Archer TSAN tool, llvm-symbolizer.
+  clang libclang-rt-14-dev libomp-14-dev llvm
 )
 
 missing=()

@@ -128,6 +128,9 @@ struct PrintConfig {
   double inflow_packing = 0.5;           ///< area fraction of that layer [-]
   double roller_inflow_thickness = 0.0;  ///< toner layer on the imaging roller entering [m]
   double roller_inflow_packing = 0.5;    ///< area fraction of that layer [-]
+  /// At t = 0 the layers cover the whole window (a steady state from the start: soak runs)
+  /// instead of only their surface upstream of the nip.
+  bool fill_window = false;
   double record_x = 0.45e-3;    ///< recording line downstream of the nip, x in the window [m]
   double on_drum_gap = 0.5e-6;  ///< a particle is on the drum when its gap is below this [m]
   double coverage_bin = 2e-6;   ///< bin width of the coverage curves [m]
@@ -143,6 +146,17 @@ struct OutputConfig {
   bool operator==(const OutputConfig&) const = default;
 };
 
+/// Blow-up detection in `run` and `print` (and every ensemble member): core/numerical_health.hpp,
+/// docs/robustness.md "Numerical faults".
+struct HealthConfig {
+  std::int64_t check_interval = 100;  ///< steps between checks [-]; 0: no checks
+  double max_overlap_fraction = 0.5;  ///< largest overlap / smaller sphere radius [-]
+  double energy_jump_factor = 100.0;  ///< largest rise of the kinetic energy between checks [-]
+  double energy_floor_speed = 1.0;    ///< the rise is taken from at least M v^2 / 2 [m/s]
+
+  bool operator==(const HealthConfig&) const = default;
+};
+
 struct Config {
   SimulationConfig simulation;
   DomainConfig domain;
@@ -156,6 +170,7 @@ struct Config {
   ElectricConfig electric;
   PrintConfig print;
   OutputConfig output;
+  HealthConfig health;
 
   bool operator==(const Config&) const = default;
 };

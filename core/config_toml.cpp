@@ -69,6 +69,7 @@ constexpr Bound non_negative{0.0, inf, false, false};
 constexpr Bound open_unit{0.0, 1.0, true, false};  // (0, 1]
 constexpr Bound half_unit{0.0, 1.0, false, true};  // [0, 1)
 constexpr Bound at_least_one{1.0, inf, false, false};
+constexpr Bound above_one{1.0, inf, true, false};
 
 template <class E>
 concept Enum = std::is_enum_v<E>;
@@ -135,6 +136,7 @@ using Mag = MagnetConfig;
 using Mz = MagnetizationConfig;
 using Ele = ElectricConfig;
 using Pri = PrintConfig;
+using Hea = HealthConfig;
 constexpr auto simulation_fields = std::to_array<Field<Sim>>({
     {"dt", &Sim::dt, positive, "s", "time step; refused above the integrator's stability limit"},
     {"duration", &Sim::duration, positive, "s", "simulated time",
@@ -252,6 +254,9 @@ constexpr auto print_fields = std::to_array<Field<Pri>>({
      "toner layer on the imaging roller entering the window (0: none)"},
     {"roller_inflow_packing", &Pri::roller_inflow_packing, open_unit, "",
      "area fraction of the imaging roller's inflow layer"},
+    {"fill_window", &Pri::fill_window, finite, "",
+     "at t = 0 the layers cover the whole window (steady state from the start), not only up to "
+     "the nip"},
     {"record_x", &Pri::record_x, finite, "m", "x of the coverage recorder downstream of the nip",
      "inside the window, > 0"},
     {"on_drum_gap", &Pri::on_drum_gap, positive, "m",
@@ -264,6 +269,17 @@ constexpr auto output_fields = std::to_array<Field<Out>>({
      "simulated time between time-series rows", ">= simulation.dt"},
     {"snapshot_interval", &Out::snapshot_interval, positive, "s",
      "simulated time between particle snapshots", ">= simulation.dt"},
+});
+
+constexpr auto health_fields = std::to_array<Field<Hea>>({
+    {"check_interval", &Hea::check_interval, non_negative, "",
+     "steps between the blow-up checks of run and print (0: none)"},
+    {"max_overlap_fraction", &Hea::max_overlap_fraction, positive, "",
+     "a fault when an overlap exceeds this fraction of the smaller sphere radius"},
+    {"energy_jump_factor", &Hea::energy_jump_factor, above_one, "",
+     "a fault when the kinetic energy grows by more than this factor between checks"},
+    {"energy_floor_speed", &Hea::energy_floor_speed, positive, "m/s",
+     "the growth is measured from at least M v^2 / 2 (M: total mass; slow starts are no fault)"},
 });
 
 struct ContactTable {
@@ -300,6 +316,8 @@ void for_each_table(Fn&& fn) {
                 "electric forces and charge model"});
   fn(Table<Pri>{"print", &Config::print, print_fields, "a line print and its ensemble"});
   fn(Table<Out>{"output", &Config::output, output_fields, "what a run writes"});
+  fn(Table<Hea>{"health", &Config::health, health_fields,
+                "blow-up detection: the run stops with a diagnostic (exit 3)"});
 }
 
 template <class Obj, class S, class Fn>

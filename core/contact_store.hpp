@@ -45,6 +45,23 @@ class ContactStore {
     return boundary_touching_.data() + static_cast<std::size_t>(w) * boundary_overlap_.size();
   }
 
+  /// The pair list with its history and last results, and the boundary history
+  /// (core/state_archive.hpp).
+  template <class Archive>
+  void visit_state(Archive& a) {
+    using kernels::PairResult, kernels::SpherePair;
+    a.fields("pairs", pairs_, &SpherePair::a, &SpherePair::b, &SpherePair::key);
+    a("pair_eta", eta_);
+    a.fields("pair_result", result_, &PairResult::fx, &PairResult::fy, &PairResult::torque_a,
+             &PairResult::torque_b);
+    a("pair_touching", touching_);
+    a("incidence_offsets", offsets_);
+    a("incidence_entries", entries_);
+    a("boundary_eta", boundary_eta_);
+    a("boundary_overlap", boundary_overlap_);
+    a("boundary_touching", boundary_touching_);
+  }
+
  private:
   int n_boundaries_;
   std::vector<kernels::SpherePair> pairs_;

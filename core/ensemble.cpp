@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <limits>
 #include <mutex>
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/print_scenario.hpp"
+#include "core/tsan.hpp"
 
 namespace tonerdem {
 
@@ -21,23 +25,61 @@ analysis::BootstrapResult analyse_members(const std::vector<analysis::CoverageCu
   return analysis::bootstrap_sharpness(members, b);
 }
 
+LinePrintResult failed_print(const Config& c, const NumericalFault& fault) {
+  const PrintPlan plan = plan_print(c);
+  LinePrintResult r;
+  r.failure = fault.what();
+  r.steps = fault.step();
+  r.coverage.x0 = plan.curve_x0;
+  r.coverage.bin_width = c.print.coverage_bin;
+  r.coverage.value.assign(plan.curve_bins, std::numeric_limits<double>::quiet_NaN());
+  return r;
+}
+
+std::vector<analysis::CoverageCurve> finished_curves(std::span<const LinePrintResult> members) {
+  std::vector<analysis::CoverageCurve> curves;
+  for (const LinePrintResult& m : members)
+    if (!m.failed()) curves.push_back(m.coverage);
+  return curves;
+}
+
 std::vector<MemberResult> run_members(const Config& c, std::span<const std::size_t> todo,
                                       const MemberRunOptions& o) {
   if (o.workers < 1) throw InputError("workers must be >= 1");
   std::vector<MemberResult> done;
   std::mutex lock;
   tbb::task_arena arena(o.workers);
+  tsan::LoopEdges edges;  // libtbb's synchronisation, shown to ThreadSanitizer (core/tsan.hpp)
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+      const tsan::LoopEdges::Iteration iteration(edges);
       if (o.stop && o.stop()) return;
       omp_set_num_threads(1);  // members are the parallel unit
-      MemberResult m{todo[i], run_line_print(c, todo[i])};
+      MemberResult m{todo[i], {}};
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        if (o.member_config) {
+          Config member = c;
+          o.member_config(todo[i], member);
+          m.result = run_line_print(member, todo[i]);
+        } else {
+          m.result = run_line_print(c, todo[i]);
+        }
+      } catch (const NumericalFault& e) {  // recorded; the other members go on
+        m.result = failed_print(c, e);
+        m.result.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
       const std::lock_guard<std::mutex> guard(lock);
+      if (m.result.failed() && o.progress)
+        std::fprintf(stderr, "\ntonerdem: warning: member %zu failed: %s\n", m.index,
+                     m.result.failure.c_str());
       if (o.on_done) o.on_done(m);
       if (o.progress) o.progress->member_done(m.result.particle_steps);
       done.push_back(std::move(m));
     });
   });
+  edges.joined();
   std::sort(done.begin(), done.end(),
             [](const MemberResult& a, const MemberResult& b) { return a.index < b.index; });
   return done;
@@ -48,10 +90,18 @@ EnsembleResult aggregate_ensemble(const Config& c, std::vector<LinePrintResult> 
   if (members.size() < 2) throw InputError("an ensemble needs at least 2 members");
   EnsembleResult r;
   r.members = std::move(members);
-  std::vector<analysis::CoverageCurve> curves;
-  for (const LinePrintResult& m : r.members) {
-    curves.push_back(m.coverage);
-    r.particle_steps += m.particle_steps;
+  for (std::size_t k = 0; k < r.members.size(); ++k) {
+    r.particle_steps += r.members[k].particle_steps;
+    if (r.members[k].failed()) r.failed.push_back(k);
+  }
+  const std::vector<analysis::CoverageCurve> curves = finished_curves(r.members);
+  if (curves.size() < 2) {
+    r.analysis_error = "only " + std::to_string(curves.size()) + " of " +
+                       std::to_string(r.members.size()) + " members finished (" +
+                       std::to_string(r.failed.size()) +
+                       " failed with numerical faults): at least 2 are needed";
+    if (!curves.empty()) r.average = analysis::average(curves);
+    return r;
   }
   r.average = analysis::average(curves);
   try {

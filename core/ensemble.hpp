@@ -15,6 +15,7 @@
 #include "core/analysis/bootstrap.hpp"
 #include "core/config.hpp"
 #include "core/ensemble_progress.hpp"
+#include "core/errors.hpp"
 #include "core/line_print.hpp"
 
 namespace tonerdem {
@@ -26,14 +27,17 @@ struct EnsembleOptions {
   std::size_t bootstrap_resamples = 1000;
 };
 
-/// One finished member: its index k (which selects its random streams) and its result.
+/// One member that ran: its index k (which selects its random streams) and its result, finished or
+/// failed (result.failure: stopped by a NumericalFault).
 struct MemberResult {
   std::size_t index = 0;
   LinePrintResult result;
 };
 
 struct EnsembleResult {
-  std::vector<LinePrintResult> members;  ///< members 0..N-1 in order
+  std::vector<LinePrintResult> members;  ///< members 0..N-1 in order, failed ones included
+  std::vector<std::size_t> failed;       ///< the indices of the failed members, ascending
+  /// Of the finished members only (empty when none finished).
   analysis::CoverageCurve average;
   /// Estimate (fit of the average) and 95% intervals; empty when the fits failed (the reason in
   /// analysis_error): the members' curves are kept either way.
@@ -49,15 +53,27 @@ struct MemberRunOptions {
   /// Asked before a member starts; once true, no further member starts (running ones finish).
   std::function<bool()> stop;
   EnsembleProgress* progress = nullptr;  ///< told of every finished member when set
+  /// Test hook: adjusts member k's configuration before it runs (e.g. to make it fail).
+  std::function<void(std::size_t, Config&)> member_config;
 };
 
 /// Runs the members `todo` on a oneTBB arena of `workers` threads; returns those that ran (all of
-/// them unless `stop` intervened), ordered by index.
+/// them unless `stop` intervened), ordered by index. A member stopped by a NumericalFault is
+/// returned as failed (failed_print) and the others go on; any other exception ends the run.
 std::vector<MemberResult> run_members(const Config& c, std::span<const std::size_t> todo,
                                       const MemberRunOptions& o);
 
+/// The record of member `member` of the ensemble of `c` stopped by `fault`: the diagnostic, the
+/// step of the fault, NaN coverage on the plan's bins.
+LinePrintResult failed_print(const Config& c, const NumericalFault& fault);
+
+/// The coverage curves of the members that finished (failed ones left out), in order.
+std::vector<analysis::CoverageCurve> finished_curves(std::span<const LinePrintResult> members);
+
 /// The aggregate of a complete ensemble (members 0..N-1 in order, N >= 2): the average curve and
-/// the fits; a failing analysis (no line printed) leaves `sharpness` empty rather than throwing.
+/// the fits of the finished members (failed ones are listed in `failed` and left out); a failing
+/// analysis (no line printed, fewer than 2 finished) leaves `sharpness` empty rather than
+/// throwing.
 EnsembleResult aggregate_ensemble(const Config& c, std::vector<LinePrintResult> members,
                                   std::size_t bootstrap_resamples);
 

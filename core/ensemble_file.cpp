@@ -1,6 +1,7 @@
 #include "core/ensemble_file.hpp"
 
 #include <cstdint>
+#include <cstdio>
 
 #include "core/config_toml.hpp"
 #include "core/errors.hpp"
@@ -18,14 +19,22 @@ std::vector<T> column(std::span<const LinePrintResult> members, F field) {
   return out;
 }
 
+std::string failure_group(std::size_t member) {
+  char name[40];
+  std::snprintf(name, sizeof name, "/failures/member_%06zu", member);
+  return name;
+}
+
 void write_aggregate(io::Hdf5File& f, const EnsembleResult& r) {
   const std::size_t bins = r.average.value.size();
   std::vector<double> x_um(bins);
   for (std::size_t i = 0; i < bins; ++i) x_um[i] = r.average.centre(i) * 1e6;
-  f.write("/aggregate/position_um", x_um);
-  f.write("/aggregate/coverage", r.average.value);
-  f.set_attribute("/aggregate", "x0_m", r.average.x0);
-  f.set_attribute("/aggregate", "bin_width_m", r.average.bin_width);
+  if (bins > 0) {  // none when no member finished
+    f.write("/aggregate/position_um", x_um);
+    f.write("/aggregate/coverage", r.average.value);
+    f.set_attribute("/aggregate", "x0_m", r.average.x0);
+    f.set_attribute("/aggregate", "bin_width_m", r.average.bin_width);
+  }
   const auto edge = [&](const std::string& g, const analysis::EdgeFit& e,
                         const analysis::ConfidenceInterval& ci) {
     f.set_attribute(g, "sharpness_um", e.sharpness_um());
@@ -92,6 +101,18 @@ void write_ensemble_file(const std::string& path, const EnsembleSlice& s,
   f.write("/members/inflow_particles", column<std::int64_t>(members, [](const LinePrintResult& m) {
             return m.inflow_particles;
           }));
+  const std::vector<std::int64_t> failed =
+      column<std::int64_t>(members, [](const LinePrintResult& m) { return m.failed(); });
+  f.write("/members/failed", failed);
+  std::int64_t failed_count = 0;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (!members[i].failed()) continue;
+    ++failed_count;
+    const std::string g = failure_group(s.first + i);
+    f.ensure_group(g);
+    f.set_attribute(g, "message", members[i].failure);
+  }
+  f.set_attribute("/members", "failed_members", failed_count);
   if (aggregate) write_aggregate(f, *aggregate);
   f.commit();
 }
@@ -121,6 +142,11 @@ EnsembleFile read_ensemble_file(const std::string& path) {
   for (std::size_t n :
        {wall.size(), psteps.size(), steps.size(), bodies.size(), prints.size(), inflow.size()})
     if (n != dims[0]) throw InputError(path + ": /members datasets differ in length");
+  std::vector<std::int64_t> failed(dims[0], 0);  // files before numerical faults: none
+  if (f.exists("/members/failed")) {
+    failed = f.read_int64("/members/failed");
+    if (failed.size() != dims[0]) throw InputError(path + ": /members datasets differ in length");
+  }
   const double x0 = f.get_attribute_double("/members", "x0_m");
   const double w = f.get_attribute_double("/members", "bin_width_m");
   e.members.resize(dims[0]);
@@ -136,6 +162,10 @@ EnsembleFile read_ensemble_file(const std::string& path) {
     m.bodies_end = static_cast<std::size_t>(bodies[k]);
     m.footprints = static_cast<std::size_t>(prints[k]);
     m.inflow_particles = static_cast<std::uint64_t>(inflow[k]);
+    if (failed[k] != 0) {
+      m.failure = f.get_attribute_string(failure_group(e.slice.first + k), "message");
+      if (m.failure.empty()) m.failure = "failed";
+    }
   }
   return e;
 }

@@ -98,20 +98,23 @@ Plan decode(const std::string& text) {
 
 // A member as doubles for the gather (integers are far below 2^53, so exact):
 // index, steps, particle_steps, wall_seconds, bodies_end, footprints, inflow, x0, bin_width, bins,
-// values...
+// failure length, values..., the failure's characters (bytes)...
+constexpr std::size_t kPackedHeader = 11;
 void pack(const MemberResult& m, std::vector<double>& out) {
   const LinePrintResult& r = m.result;
   out.insert(out.end(),
              {static_cast<double>(m.index), static_cast<double>(r.steps), r.particle_steps,
               r.wall_seconds, static_cast<double>(r.bodies_end), static_cast<double>(r.footprints),
               static_cast<double>(r.inflow_particles), r.coverage.x0, r.coverage.bin_width,
-              static_cast<double>(r.coverage.value.size())});
+              static_cast<double>(r.coverage.value.size()), static_cast<double>(r.failure.size())});
   out.insert(out.end(), r.coverage.value.begin(), r.coverage.value.end());
+  for (const char ch : r.failure)
+    out.push_back(static_cast<double>(static_cast<unsigned char>(ch)));
 }
 
 std::vector<MemberResult> unpack(const std::vector<double>& in) {
   std::vector<MemberResult> out;
-  for (std::size_t i = 0; i + 10 <= in.size();) {
+  for (std::size_t i = 0; i + kPackedHeader <= in.size();) {
     MemberResult m;
     LinePrintResult& r = m.result;
     m.index = static_cast<std::size_t>(in[i]);
@@ -124,10 +127,14 @@ std::vector<MemberResult> unpack(const std::vector<double>& in) {
     r.coverage.x0 = in[i + 7];
     r.coverage.bin_width = in[i + 8];
     const auto bins = static_cast<std::size_t>(in[i + 9]);
-    i += 10;
+    const auto failure = static_cast<std::size_t>(in[i + 10]);
+    i += kPackedHeader;
     r.coverage.value.assign(in.begin() + static_cast<std::ptrdiff_t>(i),
                             in.begin() + static_cast<std::ptrdiff_t>(i + bins));
     i += bins;
+    for (std::size_t j = 0; j < failure; ++j)
+      r.failure.push_back(static_cast<char>(static_cast<unsigned char>(in[i + j])));
+    i += failure;
     out.push_back(std::move(m));
   }
   return out;
@@ -168,6 +175,7 @@ EnsembleOutcome run_ensemble_job(const EnsembleRequest& rq, ProcessGroup& group)
   ro.workers = rq.workers;
   ro.on_done = [&store](const MemberResult& m) { store->commit(m); };
   ro.stop = rq.stop;
+  ro.member_config = rq.member_config;
   ro.progress = progress ? &*progress : nullptr;
   std::vector<MemberResult> local;
   std::exception_ptr error;
@@ -197,6 +205,7 @@ EnsembleOutcome run_ensemble_job(const EnsembleRequest& rq, ProcessGroup& group)
   std::sort(all.begin(), all.end(),
             [](const MemberResult& a, const MemberResult& b) { return a.index < b.index; });
   out.finished = all.size();
+  for (const MemberResult& m : all) out.failed += m.result.failed() ? 1 : 0;
   out.complete = all.size() == plan.slice.size();
   if (!out.complete) {
     // Keep the other ranks' members also where their file systems are not this one's.

@@ -30,12 +30,15 @@ struct EnsembleRequest {
   std::size_t bootstrap_resamples = 1000;
   /// Asked before each member starts: once true, no further member starts on this rank.
   std::function<bool()> stop;
+  /// Test hook (MemberRunOptions::member_config): adjusts member k's configuration before it runs.
+  std::function<void(std::size_t, Config&)> member_config;
 };
 
 struct EnsembleOutcome {
   EnsembleSlice slice;
   bool complete = false;     ///< all members finished and the ensemble file is written
   std::size_t finished = 0;  ///< members of the slice saved (in the file or the store)
+  std::size_t failed = 0;    ///< of which failed with a NumericalFault (recorded, not recomputed)
   std::size_t computed = 0;  ///< of which this job computed
   double particle_steps = 0.0, wall_seconds = 0.0;  ///< of the members this job computed
   std::optional<EnsembleResult> aggregate;          ///< a complete whole ensemble, rank 0 only

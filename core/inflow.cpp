@@ -47,6 +47,19 @@ void LayerInflow::fill_to_nip(ParticleStore& p) {
     fill(p, 0.0, x_in_);
 }
 
+void LayerInflow::fill_window(ParticleStore& p) {
+  if (!active()) return;
+  const double half = 0.5 * c_.domain.width;
+  const auto n = static_cast<std::uint64_t>(std::ceil(c_.domain.width / slab_));
+  for (std::uint64_t k = n; k-- > 0;) {  // slab k lies k slabs downstream of the upstream edge
+    const double near_edge = static_cast<double>(k) * slab_, far_edge = near_edge + slab_;
+    if (x_in_ < 0.0)
+      fill(p, -half + near_edge, std::fmin(-half + far_edge, half));
+    else
+      fill(p, std::fmax(half - far_edge, -half), half - near_edge);
+  }
+}
+
 double LayerInflow::surface_y(double x) const {
   return cy_ + side_ * std::sqrt(radius_ * radius_ - x * x);
 }

@@ -28,6 +28,10 @@ class LayerInflow {
   /// Places the layer from the upstream edge of the window up to the nip (x = 0): downstream of it
   /// the drum at t = 0 would hold toner that never passed the nip.
   void fill_to_nip(ParticleStore& p);
+  /// Places the layer over the whole window, slab by slab from the downstream edge back to the
+  /// upstream one, in the order the inflow would have brought them in: the window then holds the
+  /// layer the inflow keeps up (a steady state from the start, `print.fill_window`).
+  void fill_window(ParticleStore& p);
   /// Places the layer over [x_lo, x_hi) without overlapping the spheres already there.
   void fill(ParticleStore& p, double x_lo, double x_hi);
   /// The number of slabs due by time t (the initial fill excluded).
@@ -37,6 +41,14 @@ class LayerInflow {
   std::uint64_t slabs_added() const { return slabs_; }
   std::uint64_t particles_added() const { return particles_; }
   bool active() const { return thickness_ > 0.0; }
+
+  /// The supply's progress (core/state_archive.hpp); the rest follows from the configuration.
+  template <class Archive>
+  void visit_state(Archive& a) {
+    a("slabs", slabs_);
+    a("streams", streams_);
+    a("particles", particles_);
+  }
 
  private:
   struct Disc {

@@ -156,6 +156,7 @@ void MemberStore::commit(const MemberResult& m) const {
   f.set_attribute("/", "bodies_end", as_int(r.bodies_end));
   f.set_attribute("/", "footprints", as_int(r.footprints));
   f.set_attribute("/", "inflow_particles", static_cast<std::int64_t>(r.inflow_particles));
+  if (r.failed()) f.set_attribute("/", "failure", r.failure);  // a NumericalFault: not rerun
   f.write("/coverage", r.coverage.value);
   f.set_attribute("/coverage", "x0_m", r.coverage.x0);
   f.set_attribute("/coverage", "bin_width_m", r.coverage.bin_width);
@@ -186,6 +187,7 @@ std::vector<MemberResult> MemberStore::load_finished() const {
       r.footprints = static_cast<std::size_t>(f.get_attribute_int64("/", "footprints"));
       r.inflow_particles =
           static_cast<std::uint64_t>(f.get_attribute_int64("/", "inflow_particles"));
+      if (f.has_attribute("/", "failure")) r.failure = f.get_attribute_string("/", "failure");
       r.coverage.value = f.read_doubles("/coverage");
       r.coverage.x0 = f.get_attribute_double("/coverage", "x0_m");
       r.coverage.bin_width = f.get_attribute_double("/coverage", "bin_width_m");

@@ -1,7 +1,9 @@
 #pragma once
 // The crash-safe record of an ensemble in progress (docs/OUTPUT.md): the directory FILE.h5.members/
 // beside the ensemble file, holding ensemble.h5 (the slice being computed: configuration and member
-// range) and one member_KKKKKK.h5 per finished member. Every file is written once, under a
+// range) and one member_KKKKKK.h5 per member that ran (a failed one, stopped by a NumericalFault,
+// has the attribute `failure`: it is kept and not recomputed on resume, as a member is a
+// deterministic function of its configuration). Every file is written once, under a
 // ".partial" name, then fsynced and renamed, so a process killed at any moment leaves complete
 // files and ignorable partial ones. A lock (flock on `lock`) keeps two processes apart.
 #include <string>

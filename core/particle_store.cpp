@@ -5,26 +5,6 @@
 
 namespace tonerdem {
 
-template <class F>
-void ParticleStore::for_each_body_column(F&& f) {
-  for (auto* c :
-       {&x,     &y,      &theta,     &vx,        &vy,          &omega,     &fx,
-        &fy,    &torque, &mass,      &inv_mass,  &inv_inertia, &volume,    &charge,
-        &mag_x, &mag_y,  &dipole_bx, &dipole_by, &dipole_fx,   &dipole_fy, &path_resistance})
-    f(*c);
-  for (auto* c : {&first_sphere, &sphere_count, &body_id}) f(*c);
-  f(drum_exposed);
-}
-
-template <class F>
-void ParticleStore::for_each_sphere_column(F&& f) {
-  for (auto* c : {&sx, &sy, &svx, &svy, &somega, &radius, &offset_x, &offset_y, &sfx, &sfy,
-                  &storque, &rel_x, &rel_y})
-    f(*c);
-  for (auto* c : {&sphere_id, &owner}) f(*c);
-  f(material);
-}
-
 BodyIndex ParticleStore::add_body(const ClusterTemplate& t, double r, double rho, std::uint8_t mat,
                                   double px, double py, double angle) {
   const RigidBodyMass m = cluster_mass(t, r, rho);
@@ -73,8 +53,8 @@ std::vector<std::uint32_t> ParticleStore::permute_bodies(const std::vector<std::
     for (std::size_t i = 0; i < idx.size(); ++i) out[i] = col[idx[i]];
     col.swap(out);
   };
-  for_each_body_column([&](auto& col) { gather(col, order); });
-  for_each_sphere_column([&](auto& col) { gather(col, sphere_order); });
+  for_each_body_column([&](const char*, auto& col) { gather(col, order); });
+  for_each_sphere_column([&](const char*, auto& col) { gather(col, sphere_order); });
   std::uint32_t next = 0;
   for (std::size_t b = 0; b < order.size(); ++b) {
     first_sphere[b] = next;

@@ -46,11 +46,35 @@ class ParticleStore {
   kernels::SphereKinematics kinematics();
   kernels::SphereForces sphere_forces();
 
+  /// The whole store, column by column (core/state_archive.hpp).
+  template <class Archive>
+  void visit_state(Archive& a) {
+    a.group("bodies", [&] { for_each_body_column(a); });
+    a.group("spheres", [&] { for_each_sphere_column(a); });
+    a("next_body_id", next_body_id_);
+    a("next_sphere_id", next_sphere_id_);
+  }
+
  private:
+  /// f(name, column) for every per-body column.
   template <class F>
-  void for_each_body_column(F&& f);
+  void for_each_body_column(F&& f) {
+    f("x", x), f("y", y), f("theta", theta), f("vx", vx), f("vy", vy), f("omega", omega);
+    f("fx", fx), f("fy", fy), f("torque", torque), f("mass", mass), f("inv_mass", inv_mass);
+    f("inv_inertia", inv_inertia), f("volume", volume), f("charge", charge);
+    f("mag_x", mag_x), f("mag_y", mag_y), f("dipole_bx", dipole_bx), f("dipole_by", dipole_by);
+    f("dipole_fx", dipole_fx), f("dipole_fy", dipole_fy), f("path_resistance", path_resistance);
+    f("first_sphere", first_sphere), f("sphere_count", sphere_count), f("body_id", body_id);
+    f("drum_exposed", drum_exposed);
+  }
+  /// f(name, column) for every per-sphere column.
   template <class F>
-  void for_each_sphere_column(F&& f);
+  void for_each_sphere_column(F&& f) {
+    f("x", sx), f("y", sy), f("vx", svx), f("vy", svy), f("omega", somega), f("radius", radius);
+    f("offset_x", offset_x), f("offset_y", offset_y), f("fx", sfx), f("fy", sfy);
+    f("torque", storque), f("rel_x", rel_x), f("rel_y", rel_y), f("sphere_id", sphere_id);
+    f("owner", owner), f("material", material);
+  }
   std::uint32_t next_body_id_ = 0, next_sphere_id_ = 0;
 };
 

@@ -37,6 +37,13 @@ class CoverageRecorder {
   void observe(const ParticleStore& p, double t);
   const std::vector<analysis::Interval>& footprints() const { return footprints_; }
 
+  /// The last x of every body seen and the footprints so far (core/state_archive.hpp).
+  template <class Archive>
+  void visit_state(Archive& a) {
+    a("prev_x", prev_x_);
+    a.fields("footprints", footprints_, &analysis::Interval::begin, &analysis::Interval::end);
+  }
+
  private:
   double x_rec_, v_d_, drum_cy_, drum_r_, on_gap_;
   std::vector<double> prev_x_;  ///< by body ID; NaN before a body is first seen

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/config_toml.hpp"
+#include "core/numerical_health.hpp"
 #include "core/observers.hpp"
 #include "core/settling_scenario.hpp"
 #include "tonerdem/provenance.hpp"
@@ -38,6 +39,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   RunSummary s;
   s.bodies_start = sc.particles.body_count();
   Simulation sim(std::move(sc.particles), std::move(sc.setup));  // validates dt before any output
+  HealthMonitor health(c.health, sim);  // NumericalFault on a blow-up
 
   io::Hdf5File file = io::Hdf5File::create(o.output);
   write_provenance(file, c, o.threads, "settling");
@@ -56,6 +58,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   double particle_steps = 0.0;
   for (std::uint64_t k = 1; k <= steps; ++k) {
     sim.step();
+    health.after_step(sim);
     particle_steps += static_cast<double>(sim.particles().body_count());
     if (k % ts_every == 0) diagnostics.record(sim);
     if (k % snap_every == 0 || k == steps) snapshots.record(sim);

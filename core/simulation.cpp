@@ -85,6 +85,7 @@ void Simulation::remove_outflow() {
   for (std::uint32_t b = 0; b < p_.body_count(); ++b)
     if (p_.x[b] >= lo && p_.x[b] <= hi) keep.push_back(b);
   if (keep.size() == p_.body_count()) return;
+  removed_ += p_.body_count() - keep.size();
   contacts_.remap_spheres(p_.permute_bodies(keep));
 }
 

@@ -76,11 +76,29 @@ class Simulation {
   double time() const { return static_cast<double>(step_) * setup_.dt; }
   std::uint64_t step_count() const { return step_; }
   std::uint64_t rebuild_count() const { return rebuilds_; }
+  /// Bodies removed by the outflow (keep_x) so far, the initial state's included.
+  std::uint64_t removed_count() const { return removed_; }
   const ParticleStore& particles() const { return p_; }
   const ContactStore& contacts() const { return contacts_; }
   const SimulationSetup& setup() const { return setup_; }
   const FieldPhysics* fields() const { return fields_ ? &*fields_ : nullptr; }
   Diagnostics diagnostics() const;
+
+  /// Everything that changes during a run (core/state_archive.hpp). A Simulation built from the
+  /// same particles and setup and then given this state continues exactly as the original would.
+  template <class Archive>
+  void visit_state(Archive& a) {
+    a.group("particles", [&] { p_.visit_state(a); });
+    a.group("contacts", [&] { contacts_.visit_state(a); });
+    a("x_at_build", x_at_build_);
+    a("y_at_build", y_at_build_);
+    a("step", step_);
+    a("rebuilds", rebuilds_);
+    a("removed", removed_);
+    a("gx", setup_.gx);
+    a("gy", setup_.gy);
+    a.fields("roller_angles", rollers_, &kernels::Roller::angle);
+  }
 
  private:
   void sync_spheres();
@@ -97,7 +115,7 @@ class Simulation {
   std::optional<FieldPhysics> fields_;
   kernels::NeighborScratch scratch_;
   std::vector<double> x_at_build_, y_at_build_;
-  std::uint64_t step_ = 0, rebuilds_ = 0;
+  std::uint64_t step_ = 0, rebuilds_ = 0, removed_ = 0;
 };
 
 }  // namespace tonerdem

@@ -20,6 +20,7 @@
 
 namespace fs = std::filesystem;
 using tonerdem::testing::ChildProcess;
+using tonerdem::testing::wait_for;
 using tonerdem::testing::TempDir;
 
 namespace {
@@ -57,15 +58,6 @@ std::vector<std::string> ensemble_argv(const std::vector<std::string>& args) {
   std::vector<std::string> argv{TONERDEM_CLI, "ensemble", "--quiet"};
   argv.insert(argv.end(), args.begin(), args.end());
   return argv;
-}
-
-/// Polls until `done` holds; false if the child ended first (a guard, not a timing check).
-bool wait_for(ChildProcess& child, const std::function<bool()>& done) {
-  while (!done()) {
-    if (!child.running()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
 }
 
 /// Runs the job until `done` holds, then kills it with SIGKILL; true if it was killed.

@@ -7,10 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -68,5 +71,14 @@ class ChildProcess {
   pid_t pid_ = -1;
   int status_ = 0;
 };
+
+/// Polls until `done` holds; false if the child ended first (a guard, not a timing check).
+inline bool wait_for(ChildProcess& child, const std::function<bool()>& done) {
+  while (!done()) {
+    if (!child.running()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 }  // namespace tonerdem::testing

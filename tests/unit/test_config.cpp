@@ -49,7 +49,7 @@ TEST_CASE("the default config text comments every one of the 88 keys", "[config]
     }
     previous = line;
   }
-  REQUIRE(keys == 90);
+  REQUIRE(keys == 95);
 }
 
 TEST_CASE("a file overrides only the keys it gives; integers are accepted for floats", "[config]") {

@@ -34,6 +34,15 @@ TEST_CASE("the print plan: line length from pixels and resolution, the schedule"
   CHECK(p.duration > p.track_off + p.record_x / p.drum_speed);
 }
 
+TEST_CASE("the print plan refuses prints too long to count or bin", "[print][input]") {
+  Config c;
+  c.print.line_pixels = 1000000000000000000;  // 4.2e13 m of line
+  CHECK_THROWS_WITH(plan_print(c), Catch::Contains("at most 2^53"));
+  c = Config{};
+  c.print.coverage_bin = 1e-15;
+  CHECK_THROWS_WITH(plan_print(c), Catch::Contains("at most 1e8"));
+}
+
 TEST_CASE("the coverage recorder records drum positions of particles crossing it on the drum",
           "[print]") {
   Config c;
