@@ -30,6 +30,7 @@ namespace {
 struct EnsembleCliOptions {
   std::string config, preset = "default", output = "tonerdem_ensemble.h5", members, resume;
   int workers = 1;
+  double checkpoint_interval_s = 0.0;
   bool json = false, quiet = false;
 };
 
@@ -111,9 +112,16 @@ void run(const EnsembleCliOptions& o) {
   if (!rq.resume) apply_members(o.members, rq);
   rq.workers = o.workers;
   rq.progress = !o.quiet && !o.json;
+  rq.checkpoint_every_seconds = o.checkpoint_interval_s;
+  const bool checkpoints = o.checkpoint_interval_s > 0.0;
   const SignalStop signals(
-      "\ntonerdem: stopping once the running members are saved (signal again to abandon them)\n",
-      "\ntonerdem: running members abandoned; the finished ones are saved\n");
+      checkpoints
+          ? "\ntonerdem: stopping: the running members write their checkpoints (signal again to "
+            "abandon them)\n"
+          : "\ntonerdem: stopping once the running members are saved (signal again to abandon "
+            "them)\n",
+      checkpoints ? "\ntonerdem: running members abandoned; their last checkpoints are kept\n"
+                  : "\ntonerdem: running members abandoned; the finished ones are saved\n");
   rq.stop = [&signals] { return signals.signal() != 0; };
   rq.member_config = fault_injection();
   const std::unique_ptr<ProcessGroup> group = process_group();
@@ -148,6 +156,11 @@ void register_ensemble(CLI::App& app) {
       ->excludes(members_opt)
       ->excludes(output_opt);
   c->add_option("--workers", o->workers, "concurrent members (oneTBB)")->check(CLI::PositiveNumber);
+  c->add_option("--checkpoint-interval", o->checkpoint_interval_s,
+                "wall seconds between checkpoints of each running member, in the member store; "
+                "SIGINT/SIGTERM then checkpoint and stop the running members at once (0: none; "
+                "a resume continues members from their checkpoints either way)")
+      ->check(CLI::Range(0.0, 1e9));
   c->add_flag("--json", o->json, "print a JSON summary");
   c->add_flag("--quiet", o->quiet, "no progress line");
   c->callback([o] { run(*o); });

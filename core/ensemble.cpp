@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <numeric>
 
+#include "core/config_toml.hpp"
 #include "core/errors.hpp"
 #include "core/print_scenario.hpp"
 #include "core/tsan.hpp"
@@ -43,6 +45,33 @@ std::vector<analysis::CoverageCurve> finished_curves(std::span<const LinePrintRe
   return curves;
 }
 
+namespace {
+
+/// Member k of the ensemble of `c`: continued from `checkpoint` when that file exists and holds
+/// this member of this configuration, else from the start.
+LinePrint start_member(const Config& c, std::size_t k, const std::string& checkpoint) {
+  if (checkpoint.empty() || !std::filesystem::exists(checkpoint)) return LinePrint(c, k);
+  std::string why;
+  try {
+    LinePrint print = LinePrint::from_checkpoint(checkpoint);
+    if (print.member() == k && to_toml(print.config()) == to_toml(c)) {
+      std::fprintf(stderr,
+                   "\ntonerdem: member %zu continues from its checkpoint at step %llu of %llu\n", k,
+                   static_cast<unsigned long long>(print.simulation().step_count()),
+                   static_cast<unsigned long long>(print.total_steps()));
+      return print;
+    }
+    why = "it holds another member or configuration";
+  } catch (const InputError& e) {
+    why = e.what();
+  }
+  std::fprintf(stderr, "\ntonerdem: warning: member %zu starts afresh: checkpoint %s unused: %s\n",
+               k, checkpoint.c_str(), why.c_str());
+  return LinePrint(c, k);
+}
+
+}  // namespace
+
 std::vector<MemberResult> run_members(const Config& c, std::span<const std::size_t> todo,
                                       const MemberRunOptions& o) {
   if (o.workers < 1) throw InputError("workers must be >= 1");
@@ -58,13 +87,20 @@ std::vector<MemberResult> run_members(const Config& c, std::span<const std::size
       MemberResult m{todo[i], {}};
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        if (o.member_config) {
-          Config member = c;
-          o.member_config(todo[i], member);
-          m.result = run_line_print(member, todo[i]);
-        } else {
-          m.result = run_line_print(c, todo[i]);
+        Config member = c;
+        if (o.member_config) o.member_config(todo[i], member);
+        const std::string checkpoint = o.checkpoint_path ? o.checkpoint_path(todo[i]) : "";
+        LinePrint print = start_member(member, todo[i], checkpoint);
+        CheckpointPolicy policy;
+        if (o.checkpoint_every_seconds > 0.0) {
+          policy.path = checkpoint;
+          policy.every_seconds = o.checkpoint_every_seconds;
+          policy.stop_requested = o.stop;
         }
+        m.result = run_line_print(print, {}, policy);
+        if (!checkpoint.empty()) std::filesystem::remove(checkpoint);
+      } catch (const PrintStopped&) {  // checkpointed on request: not done
+        return;
       } catch (const NumericalFault& e) {  // recorded; the other members go on
         m.result = failed_print(c, e);
         m.result.wall_seconds =

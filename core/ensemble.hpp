@@ -55,6 +55,12 @@ struct MemberRunOptions {
   EnsembleProgress* progress = nullptr;  ///< told of every finished member when set
   /// Test hook: adjusts member k's configuration before it runs (e.g. to make it fail).
   std::function<void(std::size_t, Config&)> member_config;
+  /// Member checkpoints (core/checkpoint.hpp): member k continues from checkpoint_path(k) when
+  /// that file exists (else it starts afresh) and, with checkpoint_every_seconds > 0, writes it
+  /// every so many wall seconds and, once `stop` turns true, writes it and stops (it is then not
+  /// among the members returned). The file is removed when the member finished.
+  std::function<std::string(std::size_t)> checkpoint_path;
+  double checkpoint_every_seconds = 0.0;
 };
 
 /// Runs the members `todo` on a oneTBB arena of `workers` threads; returns those that ran (all of

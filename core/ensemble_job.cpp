@@ -176,6 +176,8 @@ EnsembleOutcome run_ensemble_job(const EnsembleRequest& rq, ProcessGroup& group)
   ro.on_done = [&store](const MemberResult& m) { store->commit(m); };
   ro.stop = rq.stop;
   ro.member_config = rq.member_config;
+  ro.checkpoint_path = [&store](std::size_t k) { return store->checkpoint_path(k); };
+  ro.checkpoint_every_seconds = rq.checkpoint_every_seconds;
   ro.progress = progress ? &*progress : nullptr;
   std::vector<MemberResult> local;
   std::exception_ptr error;

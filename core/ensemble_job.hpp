@@ -32,6 +32,10 @@ struct EnsembleRequest {
   std::function<bool()> stop;
   /// Test hook (MemberRunOptions::member_config): adjusts member k's configuration before it runs.
   std::function<void(std::size_t, Config&)> member_config;
+  /// > 0: the running members checkpoint into the store every so many wall seconds and when
+  /// `stop` turns true (then they stop at once instead of finishing). Members with a checkpoint
+  /// in the store continue from it either way.
+  double checkpoint_every_seconds = 0.0;
 };
 
 struct EnsembleOutcome {

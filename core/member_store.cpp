@@ -145,6 +145,12 @@ std::string MemberStore::member_path(std::size_t k) const {
   return dir_ + name;
 }
 
+std::string MemberStore::checkpoint_path(std::size_t k) const {
+  char name[40];
+  std::snprintf(name, sizeof name, "/checkpoint_%06zu.h5", k);
+  return dir_ + name;
+}
+
 void MemberStore::commit(const MemberResult& m) const {
   const LinePrintResult& r = m.result;
   io::Hdf5File f = io::Hdf5File::create(member_path(m.index));

@@ -40,6 +40,8 @@ class MemberStore {
   /// The committed members, by index. A member file that cannot be read or belongs to another
   /// configuration or range is reported on stderr and removed, so that it is recomputed.
   [[nodiscard]] std::vector<MemberResult> load_finished() const;
+  /// Where member k's checkpoint lives while it runs (checkpoint_KKKKKK.h5).
+  [[nodiscard]] std::string checkpoint_path(std::size_t k) const;
   /// Writes member `m` durably (its file is complete once this returns).
   void commit(const MemberResult& m) const;
   /// Deletes the directory (once the ensemble file holding its members is committed).

@@ -23,16 +23,16 @@ PrintPlan plan_print(const Config& c) {
   const double margin = std::fmin(0.5 * p.line_length, 100e-6);
   p.duration = p.track_off + (margin + p.record_x) / p.drum_speed + pr.tail;
   if (!(p.duration / c.simulation.dt <= 0x1p53))  // steps must be exact integers in a double
-    throw InputError("the print lasts " + std::to_string(p.duration) + " s = " +
-                     std::to_string(p.duration / c.simulation.dt) +
+    throw InputError("the print lasts " + std::to_string(p.duration) +
+                     " s = " + std::to_string(p.duration / c.simulation.dt) +
                      " steps of simulation.dt (at most 2^53): check print.line_pixels, "
                      "print.tail and simulation.dt");
   p.curve_x0 = 0.0;
   const double bins = std::ceil((p.drum_speed * p.track_off + margin) / pr.coverage_bin);
   constexpr double max_bins = 1e8;  // 800 MB per curve: far beyond any print, still a valid size
   if (!(bins <= max_bins))
-    throw InputError("print.coverage_bin = " + std::to_string(pr.coverage_bin) +
-                     " m gives " + std::to_string(bins) + " coverage bins for a curve of " +
+    throw InputError("print.coverage_bin = " + std::to_string(pr.coverage_bin) + " m gives " +
+                     std::to_string(bins) + " coverage bins for a curve of " +
                      std::to_string((p.drum_speed * p.track_off + margin) * 1e6) +
                      " um (at most 1e8): choose a larger bin or a shorter print");
   p.curve_bins = static_cast<std::size_t>(bins);
