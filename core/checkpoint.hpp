@@ -27,8 +27,25 @@ struct CheckpointInfo {
   std::string git_hash;       ///< of the binary that wrote it (filled in by commit)
 };
 
+/// Where an archive stands in /state: group() nests names, fields() numbers struct columns.
+class StatePath {
+ public:
+  template <class F>
+  void group(const std::string& name, F&& visit) {
+    const std::size_t mark = prefix_.size();
+    prefix_ += "/" + name;
+    visit();
+    prefix_.resize(mark);
+  }
+
+ protected:
+  std::string path_of(const std::string& name) const { return prefix_ + "/" + name; }
+  std::string prefix_ = "/state";
+  int field_index_ = 0;  ///< struct columns are named by position, in the order of fields()
+};
+
 /// The archive that writes a state into a new checkpoint file.
-class CheckpointWriter {
+class CheckpointWriter : public StatePath {
  public:
   explicit CheckpointWriter(const std::string& path);
 
@@ -49,13 +66,6 @@ class CheckpointWriter {
       (column_of(rows, members), ...);
     });
   }
-  template <class F>
-  void group(const std::string& name, F&& visit) {
-    const std::size_t mark = prefix_.size();
-    prefix_ += "/" + name;
-    visit();
-    prefix_.resize(mark);
-  }
   /// Writes the header and commits the file under its final name.
   void commit(CheckpointInfo info, std::uint64_t state_digest);
 
@@ -64,18 +74,15 @@ class CheckpointWriter {
   void column_of(const std::vector<S>& rows, M S::*member) {
     std::vector<M> column(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) column[i] = rows[i].*member;
-    (*this)(std::to_string(field_index_++), column);  // by position, in the order of fields()
+    (*this)(std::to_string(field_index_++), column);
   }
   void scalar(const std::string& name, std::uint64_t value);
-  std::string path_of(const std::string& name) const { return prefix_ + "/" + name; }
 
   io::Hdf5File file_;
-  std::string prefix_ = "/state";
-  int field_index_ = 0;
 };
 
 /// The archive that reads a state back from a checkpoint file.
-class CheckpointReader {
+class CheckpointReader : public StatePath {
  public:
   /// Opens `path` and checks that it is a checkpoint of this format version and of `kind`.
   CheckpointReader(const std::string& path, const std::string& kind);
@@ -98,13 +105,6 @@ class CheckpointReader {
       (column_into(rows, members), ...);
     });
   }
-  template <class F>
-  void group(const std::string& name, F&& visit) {
-    const std::size_t mark = prefix_.size();
-    prefix_ += "/" + name;
-    visit();
-    prefix_.resize(mark);
-  }
   /// InputError unless the restored state's digest equals the stored one.
   void verify(std::uint64_t state_digest) const;
 
@@ -118,13 +118,10 @@ class CheckpointReader {
   }
   std::vector<std::int64_t> integers(const std::string& name, std::uint64_t max) const;
   std::uint64_t scalar(const std::string& name, std::uint64_t max) const;
-  std::string path_of(const std::string& name) const { return prefix_ + "/" + name; }
 
   io::Hdf5File file_;
   CheckpointInfo info_;
   std::uint64_t stored_digest_ = 0;
-  std::string prefix_ = "/state";
-  int field_index_ = 0;
 };
 
 }  // namespace tonerdem

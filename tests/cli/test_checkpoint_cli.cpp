@@ -10,6 +10,7 @@
 #include "support/child_process.hpp"
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 using tonerdem::testing::ChildProcess;
@@ -18,11 +19,6 @@ using tonerdem::testing::TempDir;
 using tonerdem::testing::wait_for;
 
 namespace {
-
-/// A print of one pixel in a narrow window: a few dozen particles, ~3e5 steps.
-constexpr const char* kTinyPrint =
-    "[domain]\nwidth = 0.2e-3\n[print]\nline_pixels = 1\nline_start = 0.08e-3\n"
-    "tail = 0.01e-3\nrecord_x = 0.08e-3\n";
 
 /// The "state_digest" of a print's --json line ("" if absent).
 std::string digest_of(const std::string& json) {
@@ -42,7 +38,7 @@ std::vector<std::string> print_argv(const std::vector<std::string>& args) {
 TEST_CASE("a print killed or stopped and restarted ends in the uninterrupted state",
           "[cli][checkpoint]") {
   TempDir d;
-  const std::string cfg = d.file("tiny.toml", kTinyPrint);
+  const std::string cfg = d.file("tiny.toml", tonerdem::testing::kTinyPrintToml);
   const auto whole = cli("print --quiet --json --config " + cfg + " --member 2");
   REQUIRE(whole.status == 0);
   const std::string reference = digest_of(whole.output);
@@ -89,7 +85,7 @@ TEST_CASE("a print killed or stopped and restarted ends in the uninterrupted sta
 TEST_CASE("print --restart refuses damaged checkpoints and conflicting options",
           "[cli][checkpoint]") {
   TempDir d;
-  const std::string cfg = d.file("tiny.toml", kTinyPrint);
+  const std::string cfg = d.file("tiny.toml", tonerdem::testing::kTinyPrintToml);
   const std::string ckpt = d.file("print.ckpt.h5");
   {
     ChildProcess child(

@@ -11,6 +11,7 @@
 #include "support/cli_run.hpp"
 #include "support/ensemble_compare.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 using tonerdem::testing::ChildProcess;
@@ -19,11 +20,6 @@ using tonerdem::testing::TempDir;
 using tonerdem::testing::wait_for;
 
 namespace {
-
-/// A print of one pixel in a narrow window: ~3e5 steps, about a second per member.
-constexpr const char* kTinyPrint =
-    "[domain]\nwidth = 0.2e-3\n[print]\nline_pixels = 1\nline_start = 0.08e-3\n"
-    "tail = 0.01e-3\nrecord_x = 0.08e-3\n";
 
 /// A committed member checkpoint in the store of `out` (not a .partial one being written).
 bool has_checkpoint(const std::string& out) {
@@ -39,7 +35,7 @@ bool has_checkpoint(const std::string& out) {
 
 TEST_CASE("an ensemble's running members resume from their checkpoints", "[cli][checkpoint]") {
   TempDir d;
-  const std::string cfg = d.file("tiny.toml", kTinyPrint);
+  const std::string cfg = d.file("tiny.toml", tonerdem::testing::kTinyPrintToml);
   const std::string ref = d.file("ref.h5"), out = d.file("out.h5");
   REQUIRE(cli("ensemble --quiet --config " + cfg + " --members 3 --output " + ref).status <= 1);
   const int sig = GENERATE(SIGTERM, SIGKILL);

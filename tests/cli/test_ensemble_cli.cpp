@@ -17,21 +17,19 @@
 #include "support/cli_run.hpp"
 #include "support/ensemble_compare.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 using tonerdem::testing::ChildProcess;
-using tonerdem::testing::wait_for;
 using tonerdem::testing::TempDir;
+using tonerdem::testing::wait_for;
 
 namespace {
 
 using Result = tonerdem::testing::CliResult;
 using tonerdem::testing::cli;
 
-/// A short print (one 21 um pixel) in a narrow window: about half a second per member.
-const char* kTinyPrint =
-    "[domain]\nwidth = 0.2e-3\n[print]\nresolution_dpi = 1200.0\nline_pixels = 1\n"
-    "line_start = 0.04e-3\ntail = 0.01e-3\nrecord_x = 0.04e-3\n";
+const std::string kTinyPrint = tonerdem::testing::kShortPrintToml;
 
 /// Committed member files in the store of `out`.
 std::size_t saved_members(const std::string& out) {

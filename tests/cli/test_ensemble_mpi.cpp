@@ -15,6 +15,7 @@
 #include "support/cli_run.hpp"
 #include "support/ensemble_compare.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 using tonerdem::testing::ChildProcess;
@@ -31,9 +32,7 @@ std::string mpirun_2() {
          " --allow-run-as-root --oversubscribe -np 2 --mca btl self,vader " + TONERDEM_CLI;
 }
 
-const char* kTinyPrint =
-    "[domain]\nwidth = 0.2e-3\n[print]\nresolution_dpi = 1200.0\nline_pixels = 1\n"
-    "line_start = 0.04e-3\ntail = 0.01e-3\nrecord_x = 0.04e-3\nmembers = 4\n";
+const std::string kTinyPrint = tonerdem::testing::kShortPrintToml + "members = 4\n";
 
 }  // namespace
 

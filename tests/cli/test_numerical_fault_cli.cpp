@@ -15,6 +15,7 @@
 #include "core/io/hdf5_file.hpp"
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 using tonerdem::testing::cli;
@@ -24,10 +25,7 @@ using tonerdem::testing::TempDir;
 
 namespace {
 
-/// A short print (one 21 um pixel) in a narrow window: about half a second.
-const std::string kTinyPrint =
-    "[domain]\nwidth = 0.2e-3\n[print]\nresolution_dpi = 1200.0\nline_pixels = 1\n"
-    "line_start = 0.04e-3\ntail = 0.01e-3\nrecord_x = 0.04e-3\n";
+const std::string kTinyPrint = tonerdem::testing::kShortPrintToml;
 
 /// A body acceleration of 1e9 m/s^2 presses the toner through each other and the rollers within
 /// a hundred steps: loads the contact stiffness cannot hold.

@@ -10,6 +10,7 @@
 #include "core/io/hdf5_file.hpp"
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,8 +22,7 @@ using tonerdem::testing::cli;
 /// A print of one pixel in a narrow window: a few dozen particles, ~1 s.
 std::string tiny_config(const fs::path& dir) {
   const fs::path f = dir / "tiny.toml";
-  std::ofstream(f) << "[domain]\nwidth = 0.2e-3\n[print]\nline_pixels = 1\nline_start = 0.08e-3\n"
-                      "tail = 0.01e-3\nrecord_x = 0.08e-3\n[output]\nsnapshot_interval = 5e-5\n";
+  std::ofstream(f) << tonerdem::testing::kTinyPrintToml << "[output]\nsnapshot_interval = 5e-5\n";
   return f.string();
 }
 

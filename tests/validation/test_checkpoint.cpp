@@ -13,23 +13,14 @@
 #include "core/line_print.hpp"
 #include "core/state_archive.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 namespace fs = std::filesystem;
 
 namespace {
 
-/// A short print in a narrow window (one pixel, a few dozen particles) with charges, dipoles,
-/// contact history and the inflow in use.
-Config tiny_print() {
-  Config c;
-  c.domain.width = 0.2e-3;
-  c.print.line_pixels = 1;
-  c.print.line_start = 0.08e-3;
-  c.print.tail = 0.01e-3;
-  c.print.record_x = 0.08e-3;
-  return c;
-}
+using testing::tiny_print;
 
 void advance_to(LinePrint& p, std::uint64_t step) {
   while (p.simulation().step_count() < step) p.advance();

@@ -15,6 +15,7 @@
 #include "kernels/stability.hpp"
 #include "support/systems.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 
@@ -173,12 +174,7 @@ TEST_CASE("healthy runs stay far below the thresholds", "[health]") {
     CHECK(monitor.largest_energy_rise() < 1.0);
   }
   SECTION("a short line print, checked every step") {
-    Config c;
-    c.domain.width = 0.2e-3;
-    c.print.line_pixels = 1;
-    c.print.line_start = 0.08e-3;
-    c.print.tail = 0.01e-3;
-    c.print.record_x = 0.08e-3;
+    const Config c = testing::tiny_print();
     LinePrint print(c, 0);
     HealthMonitor monitor(every_step(), print.simulation());
     while (!print.finished()) {

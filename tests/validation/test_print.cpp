@@ -4,21 +4,13 @@
 
 #include "core/ensemble.hpp"
 #include "core/print_scenario.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 
 namespace {
 
-/// A short print in a narrow window: one pixel, a few dozen particles.
-Config tiny_print() {
-  Config c;
-  c.domain.width = 0.2e-3;
-  c.print.line_pixels = 1;
-  c.print.line_start = 0.08e-3;
-  c.print.tail = 0.01e-3;
-  c.print.record_x = 0.08e-3;
-  return c;
-}
+using testing::tiny_print;
 
 }  // namespace
 
