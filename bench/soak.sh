@@ -143,21 +143,25 @@ ok=$(awk -v n="$n" -v d="$dev" -v t="$tolerance" -v m="$mean" -v mp="$min_partic
 check "count" "$ok" \
   "$n samples after ${skip} of the run: mean $mean, min $lo, max $hi, largest deviation $(awk -v d="$dev" 'BEGIN {printf "%.1f", 100 * d}')% (at most $(awk -v t="$tolerance" 'BEGIN {printf "%g", 100 * t}')%; mean at least $min_particles)"
 
-# Resident set: first sample, at the skip point, largest after it, last; the peak (VmHWM).
+# Resident set: first sample, at the skip point, largest after it, last; the peak (VmHWM). The
+# RSS swings with the temporary buffers of each neighbour rebuild, so the floor (the lowest sample)
+# of the first and of the last third after the skip point tells a leak apart from the swing.
 # "first": the first sample after the first progress line (the state built, the run under way).
-read -r first base top last hwm hwm_base slope < <(awk -F, -v s="${steps:-0}" -v f="$skip" 'NR > 1 {
+read -r first base top last hwm hwm_base floor1 floor3 < <(awk -F, -v s="${steps:-0}" -v f="$skip" 'NR > 1 {
     if ($2 > 0 && !seen++) first = $3
     if ($2 > f * s) { if (base == "") { base = $3; hwm_base = $4 }; if ($3 > top) top = $3
-                      k++; sx += $2; sy += $3; sxx += $2 * $2; sxy += $2 * $3 }
+                      third = ($2 - f * s) / ((1 - f) * s)
+                      if (third <= 1 / 3 && (f1 == "" || $3 < f1)) f1 = $3
+                      if (third > 2 / 3 && (f3 == "" || $3 < f3)) f3 = $3 }
     last = $3; hwm = $4 }
-  END { slope = (k > 1 && k * sxx - sx * sx > 0) ? (k * sxy - sx * sy) / (k * sxx - sx * sx) : 0
-        if (base == "") { base = top = last; hwm_base = hwm }
-        printf "%.1f %.1f %.1f %.1f %.1f %.1f %.3f\n", first / 1024, base / 1024, top / 1024,
-               last / 1024, hwm / 1024, hwm_base / 1024, slope * 1e6 / 1024 }' "$out/rss.csv")
+  END { if (base == "") { base = top = last; hwm_base = hwm }
+        if (f1 == "") f1 = base; if (f3 == "") f3 = last
+        printf "%.1f %.1f %.1f %.1f %.1f %.1f %.1f %.1f\n", first / 1024, base / 1024, top / 1024,
+               last / 1024, hwm / 1024, hwm_base / 1024, f1 / 1024, f3 / 1024 }' "$out/rss.csv")
 growth=$(awk -v a="$base" -v b="$top" 'BEGIN {printf "%.1f", b - a}')
 ok=$(awk -v g="$growth" -v m="$rss_growth_mib" -v b="$base" 'BEGIN { print (b > 0 && g < m) ? 1 : 0 }')
 check "memory" "$ok" \
-  "RSS first $first MiB, at ${skip} of the run $base MiB, largest after $top MiB (+$growth MiB, below $rss_growth_mib MiB), last $last MiB, peak $hwm MiB (at ${skip} of the run $hwm_base MiB); trend after ${skip}: $slope MiB per 1e6 steps"
+  "RSS first $first MiB, at ${skip} of the run $base MiB, largest after $top MiB (+$growth MiB, below $rss_growth_mib MiB), last $last MiB, peak $hwm MiB (at ${skip} of the run $hwm_base MiB); floor $floor1 MiB in the first third after ${skip}, $floor3 MiB in the last"
 
 if [ -n "$plot" ]; then
   "$plot" "$out" && report "  plots: $out/soak_particles.png, $out/soak_rss.png" ||

@@ -9,7 +9,9 @@ namespace tonerdem {
 struct ResidentSet {
   std::uint64_t current_bytes = 0;  ///< VmRSS
   std::uint64_t peak_bytes = 0;     ///< VmHWM, the high-water mark
-  [[nodiscard]] double current_mib() const { return static_cast<double>(current_bytes) / 1048576.0; }
+  [[nodiscard]] double current_mib() const {
+    return static_cast<double>(current_bytes) / 1048576.0;
+  }
   [[nodiscard]] double peak_mib() const { return static_cast<double>(peak_bytes) / 1048576.0; }
 };
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/plot/charts.hpp"
@@ -45,6 +46,24 @@ tonerdem::plot::Series column(const std::vector<std::vector<double>>& rows, std:
   return s;
 }
 
+/// rss.csv's step column is the last progress line's (every 20,000 steps): the step of each
+/// sample interpolated in wall time between the samples where a new progress line appeared.
+void interpolate_steps(std::vector<std::vector<double>>& rows) {
+  std::vector<std::pair<double, double>> knots;  // (wall_s, step) where the step first appears
+  for (const auto& r : rows)
+    if (r.size() >= 2 && (knots.empty() || r[1] > knots.back().second))
+      knots.push_back({r[0], r[1]});
+  if (knots.size() < 2) return;
+  for (auto& r : rows) {
+    if (r.size() < 2 || r[0] < knots.front().first || r[0] > knots.back().first) continue;
+    std::size_t k = 1;
+    while (k + 1 < knots.size() && knots[k].first < r[0]) ++k;
+    const auto [t0, s0] = knots[k - 1];
+    const auto [t1, s1] = knots[k];
+    r[1] = t1 > t0 ? s0 + (s1 - s0) * (r[0] - t0) / (t1 - t0) : s1;
+  }
+}
+
 /// An invisible point at (0, 0): the y axis starts at zero.
 tonerdem::plot::Series origin() {
   tonerdem::plot::Series s{"", {0.0}, {0.0}, {}};
@@ -71,7 +90,8 @@ int main(int argc, char** argv) {
                 column(counts, 0, 3, 1.0, "outflow so far"), origin()};
     plot::plot_series(dir + "/soak_particles.png", p);
 
-    const auto rss = read_csv(dir + "/rss.csv");
+    auto rss = read_csv(dir + "/rss.csv");
+    interpolate_steps(rss);
     plot::SeriesFigure m;
     m.title = "Soak: resident set of the process";
     m.x_label = "step (millions)";

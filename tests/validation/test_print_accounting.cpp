@@ -1,8 +1,8 @@
 // Particle accounting of a print: every body placed at t = 0 or brought in by the supply is
 // either present or was removed by the outflow, and no body ID is present twice.
-#include <algorithm>
 #include <omp.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <vector>
 
@@ -19,7 +19,7 @@ Config small_steady_print() {
   Config c;
   c.domain.width = 0.2e-3;
   c.print.fill_window = true;
-  c.rollers.gap = 60e-6;  // room for both layers
+  c.rollers.gap = 60e-6;                                                 // room for both layers
   c.rollers.drum_surface_speed = c.rollers.imaging_surface_speed = 1.0;  // 67,000 steps
   c.print.roller_inflow_thickness = 20e-6;
   c.print.line_pixels = 1;
