@@ -21,4 +21,9 @@ inline const std::string kShortPrintToml =
 
 inline Config tiny_print() { return load_config(kTinyPrintToml, "the tiny print"); }
 
+/// The short print as a 3-member ensemble.
+inline Config short_ensemble() {
+  return load_config(kShortPrintToml + "members = 3\n", "the short ensemble");
+}
+
 }  // namespace tonerdem::testing

@@ -9,36 +9,15 @@
 #include "core/ensemble_job.hpp"
 #include "core/io/hdf5_file.hpp"
 #include "core/member_store.hpp"
+#include "support/ensemble_request.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 namespace fs = std::filesystem;
 using tonerdem::testing::TempDir;
 
 namespace {
-
-/// A short print (one 21 um pixel) in a narrow window, 3 members (as test_ensemble_job.cpp).
-Config tiny_ensemble() {
-  Config c;
-  c.domain.width = 0.2e-3;
-  c.print.resolution_dpi = 1200.0;
-  c.print.line_pixels = 1;
-  c.print.line_start = 0.04e-3;
-  c.print.tail = 0.01e-3;
-  c.print.record_x = 0.04e-3;
-  c.print.members = 3;
-  return c;
-}
-
-EnsembleRequest fresh(const std::string& out, const Config& c) {
-  EnsembleRequest rq;
-  rq.output = out;
-  rq.config = c;
-  rq.last = static_cast<std::size_t>(c.print.members);
-  rq.progress = false;
-  rq.bootstrap_resamples = 50;
-  return rq;
-}
 
 /// Member `k` is checked every step against an overlap of 1e-9 radii: its first contact is a real
 /// NumericalFault from the monitor (the physics of the member is unchanged).
@@ -54,14 +33,14 @@ std::function<void(std::size_t, Config&)> fail_member(std::size_t k) {
 
 TEST_CASE("a member that blows up is recorded as failed and the others finish", "[ensemble]") {
   TempDir d;
-  const Config c = tiny_ensemble();
+  const Config c = testing::short_ensemble();
   SingleProcess one;
   const std::string ref = d.file("ref.h5"), out = d.file("out.h5");
-  const EnsembleOutcome whole = run_ensemble_job(fresh(ref, c), one);
+  const EnsembleOutcome whole = run_ensemble_job(testing::fresh_request(ref, c), one);
   REQUIRE(whole.complete);
   CHECK(whole.failed == 0);
 
-  EnsembleRequest rq = fresh(out, c);
+  EnsembleRequest rq = testing::fresh_request(out, c);
   rq.member_config = fail_member(1);
   rq.workers = 2;
   const EnsembleOutcome o = run_ensemble_job(rq, one);
@@ -105,10 +84,10 @@ TEST_CASE("a member that blows up is recorded as failed and the others finish", 
 
 TEST_CASE("a failed member is kept on resume, not recomputed", "[ensemble]") {
   TempDir d;
-  const Config c = tiny_ensemble();
+  const Config c = testing::short_ensemble();
   SingleProcess one;
   const std::string out = d.file("out.h5");
-  EnsembleRequest rq = fresh(out, c);
+  EnsembleRequest rq = testing::fresh_request(out, c);
   rq.member_config = fail_member(0);
   int asked = 0;
   rq.stop = [&asked] { return asked++ >= 1; };  // one worker: member 0 runs (and fails), then stop

@@ -8,51 +8,28 @@
 #include "core/errors.hpp"
 #include "core/member_store.hpp"
 #include "support/ensemble_compare.hpp"
+#include "support/ensemble_request.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 namespace fs = std::filesystem;
 using tonerdem::testing::TempDir;
 
-namespace {
-
-/// A short print (one 21 um pixel) in a narrow window, 3 members.
-Config tiny_ensemble() {
-  Config c;
-  c.domain.width = 0.2e-3;
-  c.print.resolution_dpi = 1200.0;
-  c.print.line_pixels = 1;
-  c.print.line_start = 0.04e-3;
-  c.print.tail = 0.01e-3;
-  c.print.record_x = 0.04e-3;
-  c.print.members = 3;
-  return c;
-}
-
-EnsembleRequest fresh(const std::string& out, const Config& c) {
-  EnsembleRequest rq;
-  rq.output = out;
-  rq.config = c;
-  rq.last = static_cast<std::size_t>(c.print.members);
-  rq.progress = false;
-  rq.bootstrap_resamples = 50;
-  return rq;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("an ensemble stopped after one member and resumed equals an uninterrupted run",
           "[ensemble]") {
   TempDir d;
-  const Config c = tiny_ensemble();
+  const Config c = testing::short_ensemble();
   SingleProcess one;
   const std::string ref = d.file("ref.h5"), out = d.file("out.h5");
-  const EnsembleOutcome whole = run_ensemble_job(fresh(ref, c), one);
+  const EnsembleOutcome whole = run_ensemble_job(testing::fresh_request(ref, c), one);
   REQUIRE(whole.complete);
   CHECK(whole.computed == 3);
   CHECK(!fs::exists(MemberStore::directory(ref)));
 
-  EnsembleRequest rq = fresh(out, c);
+  EnsembleRequest rq = testing::fresh_request(out, c);
   int asked = 0;
   rq.stop = [&asked] { return asked++ >= 1; };  // one worker: member 0 runs, then the stop
   const EnsembleOutcome stopped = run_ensemble_job(rq, one);
@@ -97,10 +74,10 @@ TEST_CASE("a bad print setting or member range fails before any file is made", "
   TempDir d;
   const std::string out = d.file("bad.h5");
   SingleProcess one;
-  Config c = tiny_ensemble();
+  Config c = testing::short_ensemble();
   c.rollers.drum_surface_speed = 0.0;  // nothing is printed on a drum at rest
-  CHECK_THROWS_AS(run_ensemble_job(fresh(out, c), one), InputError);
-  EnsembleRequest range = fresh(out, tiny_ensemble());
+  CHECK_THROWS_AS(run_ensemble_job(testing::fresh_request(out, c), one), InputError);
+  EnsembleRequest range = testing::fresh_request(out, testing::short_ensemble());
   range.first = 2;
   range.last = 5;
   CHECK_THROWS_AS(run_ensemble_job(range, one), InputError);
