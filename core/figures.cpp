@@ -58,7 +58,7 @@ void write_nip_snapshot_png(const std::string& png, const ParticleStore& p, cons
     f.x.push_back(p.sx[s]);
     f.y.push_back(p.sy[s]);
     f.radius.push_back(p.radius[s]);
-    f.value.push_back(p.charge[p.owner[s]] * 1e15);
+    f.value.push_back(p.carries_field_columns() ? p.charge[p.owner[s]] * 1e15 : 0.0);
   }
   f.colormap = "diverging";
   f.value_label = "charge (fC)";

@@ -12,7 +12,7 @@ namespace tonerdem {
 enum class Hex2dVariant { dense, sparse };
 
 struct Hex2dProblem {
-  ParticleStore particles;
+  ParticleStore particles{FieldColumns::omitted};  ///< contacts only
   SimulationSetup setup;
   long nx = 0, ny = 0;
 };

@@ -34,7 +34,7 @@ void SnapshotRecorder::record(const Simulation& sim) {
     vel[3 * i] = p.svx[i];
     vel[3 * i + 1] = p.svy[i];
     body_id[i] = p.body_id[p.owner[i]];
-    charge[i] = p.charge[p.owner[i]];
+    charge[i] = p.carries_field_columns() ? p.charge[p.owner[i]] : 0.0;
   }
   const std::string g = group;
   file_.write_matrix(g + "/position", pos, n, 3);

@@ -17,10 +17,12 @@ BodyIndex ParticleStore::add_body(const ClusterTemplate& t, double r, double rho
   inv_mass.push_back(1.0 / m.mass);
   inv_inertia.push_back(1.0 / m.inertia);
   volume.push_back(m.mass / rho);
-  for (auto* c : {&charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy})
-    c->push_back(0.0);
-  path_resistance.push_back(std::numeric_limits<double>::infinity());
-  drum_exposed.push_back(0);
+  if (carries_field_columns()) {
+    for (auto* c : {&charge, &mag_x, &mag_y, &dipole_bx, &dipole_by, &dipole_fx, &dipole_fy})
+      c->push_back(0.0);
+    path_resistance.push_back(std::numeric_limits<double>::infinity());
+    drum_exposed.push_back(0);
+  }
   first_sphere.push_back(static_cast<std::uint32_t>(sphere_total()));
   sphere_count.push_back(static_cast<std::uint32_t>(t.size()));
   body_id.push_back(next_body_id_++);
@@ -54,6 +56,8 @@ std::vector<std::uint32_t> ParticleStore::permute_bodies(const std::vector<std::
     col.swap(out);
   };
   for_each_body_column([&](const char*, auto& col) { gather(col, order); });
+  if (carries_field_columns())
+    for_each_field_column([&](const char*, auto& col) { gather(col, order); });
   for_each_sphere_column([&](const char*, auto& col) { gather(col, sphere_order); });
   std::uint32_t next = 0;
   for (std::size_t b = 0; b < order.size(); ++b) {

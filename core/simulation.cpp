@@ -18,6 +18,8 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   if (!(setup_.skin > setup_.laws.max_reach()))
     throw InputError("neighbour skin must be larger than the adhesion pull-off distance");
   setup_.laws.check_time_step(setup_.dt, setup_.integrator);
+  if (setup_.fields && !p_.carries_field_columns())
+    throw InputError("field physics needs a particle store that carries the field columns");
   for (const RollerSpec& r : setup_.rollers)
     rollers_.push_back({r.cx, r.cy, r.radius, r.omega, 0.0, r.profile.data(),
                         static_cast<int>(r.profile.size()), r.material});

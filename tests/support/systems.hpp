@@ -18,6 +18,7 @@ struct GasOptions {
   bool periodic = true;
   ContactConfig contact;  ///< toner-toner contact law
   std::uint64_t seed = 7;
+  FieldColumns field_columns = FieldColumns::carried;
 };
 
 struct GasState {
@@ -28,7 +29,7 @@ struct GasState {
 /// A mix of single spheres, dimers and trimers on a jittered square lattice with random
 /// orientations and velocities (zero total momentum), no gravity.
 inline GasState cluster_gas_state(const GasOptions& o, double dt = 2e-9) {
-  ParticleStore p;
+  ParticleStore p(o.field_columns);
   const int side = static_cast<int>(std::ceil(std::sqrt(o.count)));
   const double rho = 1700.0;
   for (int i = 0; i < o.count; ++i) {
