@@ -37,7 +37,14 @@ Timing time_steps(Simulation& sim, long warmup, long steps) {
   return t;
 }
 
-void check_run(long steps, long warmup, int threads) {
+/// Largest benchmark problem: 32-bit sphere IDs, and ~0.5 kB (hex2d) to ~2 kB (toner layer) of
+/// memory per particle, i.e. 50-200 GB at this size.
+constexpr long kMaxBenchParticles = 100'000'000;
+
+void check_run(long n, long steps, long warmup, int threads) {
+  if (n > kMaxBenchParticles)
+    throw InputError("--n " + std::to_string(n) + " is above the largest benchmark problem, " +
+                     std::to_string(kMaxBenchParticles) + " particles");
   if (steps < 1 || warmup < 0) throw InputError("steps >= 1 and warmup >= 0 are required");
   if (threads < 1) throw InputError("threads >= 1 is required");
   omp_set_num_threads(threads);
@@ -76,7 +83,7 @@ SuiteScenario layer_scenario(const std::string& physics, long steps, long quick_
 }  // namespace
 
 Timing time_hex2d(const Hex2dOptions& o) {
-  check_run(o.steps, o.warmup, o.threads);
+  check_run(o.n, o.steps, o.warmup, o.threads);
   Hex2dProblem h =
       build_hex2d(o.variant == "sparse" ? Hex2dVariant::sparse : Hex2dVariant::dense, o.n, o.seed);
   Simulation sim(std::move(h.particles), std::move(h.setup));
@@ -84,7 +91,7 @@ Timing time_hex2d(const Hex2dOptions& o) {
 }
 
 Timing time_toner_layer(const LayerOptions& o) {
-  check_run(o.steps, o.warmup, o.threads);
+  check_run(o.n, o.steps, o.warmup, o.threads);
   const Config c = load_config_or_default(o.config);
   Scenario sc = build_toner_layer(c, o.n, o.physics == "full");
   Simulation sim(std::move(sc.particles), std::move(sc.setup));

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/ensemble_report.hpp"
 #include "apps/interrupt.hpp"
@@ -155,7 +156,7 @@ void register_ensemble(CLI::App& app) {
   c->add_option("--resume", o->resume, "continue the interrupted ensemble of this file")
       ->excludes(members_opt)
       ->excludes(output_opt);
-  c->add_option("--workers", o->workers, "concurrent members (oneTBB)")->check(CLI::PositiveNumber);
+  c->add_option("--workers", o->workers, "concurrent members (oneTBB)")->check(at_least(1));
   c->add_option("--checkpoint-interval", o->checkpoint_interval_s,
                 "wall seconds between checkpoints of each running member, in the member store; "
                 "SIGINT/SIGTERM then checkpoint and stop the running members at once (0: none; "

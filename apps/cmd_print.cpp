@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/config_choice.hpp"
 #include "apps/interrupt.hpp"
@@ -175,10 +176,10 @@ void register_print(CLI::App& app) {
   CLI::App* c = app.add_subcommand("print", "One line print (one ensemble member)");
   o->config.add_to(c);
   c->add_option("--member", o->member, "ensemble member index (its own random inflow)");
-  c->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  c->add_option("--threads", o->threads, "OpenMP threads")->check(at_least(1));
   c->add_option("--snapshot", o->snapshot, "PNG of the nip, particles coloured by charge");
   c->add_option("--snapshot-time", o->snapshot_time, "time of the snapshot [s] (default: mid-line)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   c->add_option("--snapshot-window", o->snapshot_window_um,
                 "x range of the snapshot: LO HI [um] (default: the nip, +-5 gaps)")
       ->expected(2);

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "core/config_toml.hpp"
 #include "core/run.hpp"
@@ -18,7 +19,7 @@ void register_run(CLI::App& app) {
                 "TOML configuration (default: the embedded one, see `tonerdem config`)");
   c->add_option("--output", o->output,
                 "HDF5 output file (an XDMF sidecar .xmf is written beside it)");
-  c->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  c->add_option("--threads", o->threads, "OpenMP threads")->check(at_least(1));
   c->add_flag("--quiet", *quiet, "no progress line");
   c->callback([=] {
     const Config cfg = load_config_or_default(*config_path);

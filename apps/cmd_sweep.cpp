@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/config_choice.hpp"
 #include "apps/json.hpp"
@@ -140,7 +141,7 @@ void register_sweep(CLI::App& app) {
       ->required();
   c->add_option("--values", o->values, "the values, comma-separated")->required()->delimiter(',');
   c->add_option("--members", o->members, "members per ensemble (default: print.members)");
-  c->add_option("--workers", o->workers, "concurrent members")->check(CLI::PositiveNumber);
+  c->add_option("--workers", o->workers, "concurrent members")->check(at_least(1));
   c->add_option("--output-dir", o->output_dir, "where the table, plot and ensembles go")
       ->capture_default_str();
   c->add_flag("--json", o->json, "print one JSON object");

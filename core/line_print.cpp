@@ -79,6 +79,10 @@ LinePrintResult LinePrint::result() const {
   return r;
 }
 
+/// Steps between readings of the clock for the checkpoint interval (a reading costs ~20 ns, a
+/// step microseconds; 100 steps are well under a millisecond of a print).
+constexpr std::uint64_t kClockCheckSteps = 100;
+
 LinePrintResult run_line_print(LinePrint& print, const LinePrintHooks& hooks,
                                const CheckpointPolicy& checkpoints) {
   const Simulation& sim = print.simulation();
@@ -121,7 +125,7 @@ LinePrintResult run_line_print(LinePrint& print, const LinePrintHooks& hooks,
     }
     if (!checkpoints.path.empty() && !print.finished() &&
         ((checkpoints.every_steps > 0 && k % checkpoints.every_steps == 0) ||
-         (checkpoints.every_seconds > 0.0 &&
+         (checkpoints.every_seconds > 0.0 && k % kClockCheckSteps == 0 &&
           elapsed() - last_checkpoint_s >= checkpoints.every_seconds)))
       save();
   }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/field_map_io.hpp"
@@ -190,4 +191,25 @@ TEST_CASE("command-line syntax errors exit with status 2", "[cli]") {
     INFO(args);
     CHECK(cli(args).status == 2);
   }
+}
+
+TEST_CASE("a count or time out of range is refused with its bound, in one short line", "[cli]") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"print --threads 0", "--threads: must be an integer >= 1, not 0"},
+      {"run --threads two", "--threads: must be an integer >= 1, not two"},
+      {"ensemble --workers 0", "--workers: must be an integer >= 1, not 0"},
+      {"sweep --workers -1 --param gap --values 1", "--workers: must be an integer >= 1, not -1"},
+      {"print --snapshot-time -1", "--snapshot-time: must be a number >= 0, not -1"},
+  };
+  for (const auto& [args, says] : cases) {
+    const auto r = cli(args);
+    INFO(args << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(says) != std::string::npos);
+    CHECK(r.output.size() < 200);  // no 309-digit range
+  }
+  const auto big = cli("bench hex2d --n 1000000000");
+  INFO(big.output);
+  CHECK(big.status == 2);
+  CHECK(big.output.find("above the largest benchmark problem") != std::string::npos);
 }
