@@ -31,13 +31,28 @@ bool has_checkpoint(const std::string& out) {
   return false;
 }
 
+/// The uninterrupted 3-member ensemble of the tiny print, run once for all the signals below
+/// (GENERATE reruns the test case from its top).
+struct Reference {
+  TempDir dir;
+  std::string config = dir.file("tiny.toml", tonerdem::testing::kTinyPrintToml);
+  std::string file = dir.file("ref.h5");
+  int status = cli("ensemble --quiet --config " + config + " --members 3 --output " + file).status;
+};
+const Reference& reference() {
+  static const Reference r;
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("an ensemble's running members resume from their checkpoints", "[cli][checkpoint]") {
+  const Reference& reference_run = reference();
+  REQUIRE(reference_run.status <= 1);
   TempDir d;
-  const std::string cfg = d.file("tiny.toml", tonerdem::testing::kTinyPrintToml);
-  const std::string ref = d.file("ref.h5"), out = d.file("out.h5");
-  REQUIRE(cli("ensemble --quiet --config " + cfg + " --members 3 --output " + ref).status <= 1);
+  const std::string& cfg = reference_run.config;
+  const std::string& ref = reference_run.file;
+  const std::string out = d.file("out.h5");
   const int sig = GENERATE(SIGTERM, SIGKILL);
   {
     ChildProcess child({TONERDEM_CLI, "ensemble", "--quiet", "--config", cfg, "--members", "3",
