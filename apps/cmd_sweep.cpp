@@ -44,7 +44,7 @@ std::string describe(const SweepRow& r) {
 void write_csv(const std::string& path, const std::string& key, const std::vector<SweepRow>& rows) {
   std::ofstream out(path);
   out << key << ",edge_front_um,front_ci95_lo,front_ci95_hi,edge_back_um,back_ci95_lo,"
-      << "back_ci95_hi,members,error\n";
+      << "back_ci95_hi,members,failed_members,error\n";
   for (const SweepRow& r : rows) {
     out << r.value;
     if (const auto& s = r.ensemble.sharpness)
@@ -53,7 +53,8 @@ void write_csv(const std::string& path, const std::string& key, const std::vecto
           << ',' << s->back_um.upper;
     else
       out << ",,,,,,";
-    out << ',' << r.ensemble.members.size() << ",\"" << r.ensemble.analysis_error << "\"\n";
+    out << ',' << r.ensemble.members.size() << ',' << r.ensemble.failed.size() << ",\""
+        << r.ensemble.analysis_error << "\"\n";
   }
   if (!out) throw InputError(path + ": cannot write the sweep table");
 }

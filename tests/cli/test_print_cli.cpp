@@ -80,6 +80,7 @@ TEST_CASE("sweep: one ensemble per value, a table and a plot; bad keys exit 2", 
   std::getline(csv, row1);
   std::getline(csv, row2);
   CHECK(header.rfind("electric.drum_voltage,edge_front_um", 0) == 0);
+  CHECK(header.find(",members,failed_members,error") != std::string::npos);
   CHECK(row1.rfind("20,", 0) == 0);
   CHECK(row2.rfind("40,", 0) == 0);
   const Result bad =
