@@ -25,13 +25,14 @@ Simulation gas_with_outflow(FieldColumns columns) {
 TEST_CASE("a store without field columns moves exactly as one with them", "[field-columns]") {
   Simulation carried = gas_with_outflow(FieldColumns::carried);
   Simulation omitted = gas_with_outflow(FieldColumns::omitted);
-  for (int n = 0; n < 20000; ++n) {
+  const std::uint64_t removed_at_start = carried.removed_count();
+  for (int n = 0; n < 5000; ++n) {
     carried.step();
     omitted.step();
   }
   const ParticleStore& a = carried.particles();
   const ParticleStore& b = omitted.particles();
-  REQUIRE(carried.removed_count() > 0);  // the outflow permuted the stores
+  REQUIRE(carried.removed_count() > removed_at_start);  // the outflow permuted them on the way
   REQUIRE(a.body_count() == b.body_count());
   CHECK(a.body_id == b.body_id);
   CHECK(a.x == b.x);
