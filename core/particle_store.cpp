@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace tonerdem {
 
@@ -50,8 +51,7 @@ std::vector<std::uint32_t> ParticleStore::permute_bodies(const std::vector<std::
   for (std::uint32_t b : order)
     for (std::uint32_t k = 0; k < sphere_count[b]; ++k) sphere_order.push_back(first_sphere[b] + k);
   const auto gather = [](auto& col, const std::vector<std::uint32_t>& idx) {
-    auto out = col;
-    out.resize(idx.size());
+    std::remove_reference_t<decltype(col)> out(idx.size());  // no copy of the old column
     for (std::size_t i = 0; i < idx.size(); ++i) out[i] = col[idx[i]];
     col.swap(out);
   };
