@@ -24,6 +24,9 @@ LayerInflow::LayerInflow(const Config& c, InflowSurface surface, std::uint64_t m
     thickness_ = c.print.inflow_thickness;
     packing_ = c.print.inflow_packing;
     purpose_ = RngPurpose::placement;
+    opposite_cy_ = -r.imaging_radius;
+    opposite_radius_ = r.imaging_radius;
+    reserved_ = 0.0;  // the drum's layer is placed first
   } else {
     cy_ = -r.imaging_radius;
     radius_ = r.imaging_radius;
@@ -33,6 +36,9 @@ LayerInflow::LayerInflow(const Config& c, InflowSurface surface, std::uint64_t m
     thickness_ = c.print.roller_inflow_thickness;
     packing_ = c.print.roller_inflow_packing;
     purpose_ = RngPurpose::roller_placement;
+    opposite_cy_ = r.gap + r.drum_radius;
+    opposite_radius_ = r.drum_radius;
+    reserved_ = c.print.inflow_thickness;
   }
   const double r_max = c.toner.radius_mean * (1.0 + c.toner.radius_spread);
   slab_ = 4.0 * r_max * (1.0 + 2.0 * c.toner.centre_distance_ratio);
@@ -62,6 +68,13 @@ void LayerInflow::fill_window(ParticleStore& p) {
 
 double LayerInflow::surface_y(double x) const {
   return cy_ + side_ * std::sqrt(radius_ * radius_ - x * x);
+}
+
+double LayerInflow::room(double x) const {
+  // The opposite surface faces this one: its near side is -side_ from its centre.
+  const double opposite_y =
+      opposite_cy_ - side_ * std::sqrt(opposite_radius_ * opposite_radius_ - x * x);
+  return std::fmin(thickness_, side_ * (opposite_y - surface_y(x)) - reserved_);
 }
 
 std::uint64_t LayerInflow::slabs_due(double t) const {
@@ -110,7 +123,9 @@ void LayerInflow::fill(ParticleStore& p, double x_lo, double x_hi) {
       ox[k] = r * (co * shape.offset_x[k] - si * shape.offset_y[k]);
       oy[k] = r * (si * shape.offset_x[k] + co * shape.offset_y[k]);
     }
-    const std::optional<double> y = deposit(x, ox, oy, r, thickness_ - extent * r, near);
+    const double room_x = room(x);
+    if (room_x < 2.0 * extent * r) continue;  // the nip leaves no room for this particle here
+    const std::optional<double> y = deposit(x, ox, oy, r, room_x - extent * r, near);
     if (!y) continue;
     for (std::size_t k = 0; k < shape.size(); ++k) near.push_back({x + ox[k], *y + oy[k], r});
     const auto b = static_cast<std::size_t>(p.add_body(shape, r, t.density, toner, x, *y, angle));

@@ -2,7 +2,10 @@
 // The toner supply of the print (docs/PHYSICS.md §8): a layer of given thickness and packing,
 // built by ballistic deposition (each particle dropped towards the surface until it touches it or
 // the layer), riding on a roller surface into the window through its upstream edge (-x or +x, with
-// the surface's direction). At t = 0 the layer covers the surface up to the nip; then a new slab
+// the surface's direction). Where the two rollers come closer than the layer is thick, the layer
+// stops at the opposite roller (the nip meters it); the DI-drum's layer takes that clearance first
+// and the imaging roller's gets what is left. At t = 0 the layer covers the surface up to the nip;
+// then a new slab
 // enters at the upstream edge each time the surface has advanced one slab length. Each slab's
 // random draws come from its own counter-based stream (seed, member, surface, slab), so a member's
 // supply is reproducible.
@@ -55,6 +58,9 @@ class LayerInflow {
     double x, y, r;
   };
   double surface_y(double x) const;  ///< y of the roller surface above/below x
+  /// Room for the layer at x: its thickness, or less where the opposite roller (and its layer, for
+  /// the imaging roller's) comes closer [m].
+  double room(double x) const;
   /// Ballistic deposition: the centre y at which a body with sphere offsets (ox, oy) and radius r,
   /// dropped from `start` out towards the surface at x, first touches it or a sphere in `near`;
   /// empty when it would start overlapping (the layer is full there).
@@ -65,6 +71,8 @@ class LayerInflow {
   Config c_;
   std::uint64_t member_;
   double cy_, radius_, omega_, side_;  ///< centre y, radius, angular velocity, +1 up / -1 down
+  double opposite_cy_, opposite_radius_;  ///< the other roller
+  double reserved_;  ///< clearance left to the other roller's layer [m]
   double speed_, thickness_, packing_;
   RngPurpose purpose_;
   double slab_ = 0.0, x_in_ = 0.0;

@@ -30,6 +30,7 @@ TEST_CASE("a supply layer lies within its thickness on its surface and moves wit
   Config c;
   c.print.inflow_thickness = 20e-6;
   c.print.roller_inflow_thickness = 16e-6;
+  c.rollers.gap = 40e-6;  // room for both layers at the nip
   c.rollers.imaging_surface_speed = -0.2;
   for (InflowSurface side : {InflowSurface::drum, InflowSurface::imaging_roller}) {
     const double thickness =
@@ -64,6 +65,44 @@ TEST_CASE("a supply layer lies within its thickness on its surface and moves wit
         side == InflowSurface::drum ? c.print.inflow_packing : c.print.roller_inflow_packing;
     CHECK(area / (0.5 * c.domain.width * thickness) == Approx(packing).epsilon(0.1));
   }
+}
+
+TEST_CASE("supply layers stop at the opposite roller where the nip is narrower than they are",
+          "[print]") {
+  Config c;  // 30 um gap: both layers together are 3x as thick as the nip is wide
+  c.print.inflow_thickness = 25e-6;
+  c.print.roller_inflow_thickness = 65e-6;
+  c.domain.width = 2e-3;  // out to |x| = 1 mm, where the rollers are 113 um apart
+  const Surface drum = surface_of(c, InflowSurface::drum),
+                roller = surface_of(c, InflowSurface::imaging_roller);
+  ParticleStore p;
+  LayerInflow(c, InflowSurface::drum, 2).fill_window(p);
+  const std::size_t drum_spheres = p.sphere_total();
+  LayerInflow(c, InflowSurface::imaging_roller, 2).fill_window(p);
+  REQUIRE(drum_spheres > 50);
+  REQUIRE(p.sphere_total() > drum_spheres + 50);
+  double roller_reach_near = 0.0, roller_reach_far = 0.0;  // layer top above the roller [m]
+  for (std::size_t k = 0; k < p.sphere_total(); ++k) {
+    // no sphere reaches into either roller
+    CHECK(gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, drum.cy, drum.radius) >=
+          -1e-9 * p.radius[k]);
+    CHECK(gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, roller.cy, roller.radius) >=
+          -1e-9 * p.radius[k]);
+    if (k < drum_spheres) continue;
+    // the roller's layer leaves the drum's layer its thickness: it ends that far from the drum
+    const double to_drum = gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, drum.cy, drum.radius);
+    CHECK(to_drum >= c.print.inflow_thickness * (1.0 - 1e-9));
+    const double top =
+        gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, roller.cy, roller.radius) +
+        2.0 * p.radius[k];
+    double& reach = std::fabs(p.sx[k]) < 0.2e-3 ? roller_reach_near : roller_reach_far;
+    reach = std::fmax(reach, top);
+  }
+  // near the nip the room is 30 - 25 um plus the curvature: at most 5.7 um at |x| = 0.2 mm, less
+  // than a particle, so no roller toner there; far out the full 65 um
+  CHECK(roller_reach_near == 0.0);
+  CHECK(roller_reach_far > 0.9 * c.print.roller_inflow_thickness);
+  CHECK(roller_reach_far <= c.print.roller_inflow_thickness * (1.0 + 1e-9));
 }
 
 TEST_CASE("a supply layer adds a slab each time its surface advanced one slab", "[print]") {
