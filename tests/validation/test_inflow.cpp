@@ -5,6 +5,9 @@
 
 #include "core/geometry.hpp"
 #include "core/inflow.hpp"
+#include "core/line_print.hpp"
+#include "core/numerical_health.hpp"
+#include "core/presets.hpp"
 #include "core/settling_scenario.hpp"
 #include "core/simulation.hpp"
 
@@ -127,4 +130,13 @@ TEST_CASE("the nip with fields steps with an empty window", "[print][fields]") {
   Simulation sim(ParticleStore{}, nip_setup(c));
   sim.run(20);
   CHECK(sim.particles().body_count() == 0);
+}
+
+TEST_CASE("the paper preset's print starts with no particle inside a roller", "[print][fields]") {
+  const Config c = load_config_with_preset("paper", "");
+  LinePrint print(c, 0);
+  REQUIRE(print.bodies_initial() > 1000);
+  HealthMonitor health(c.health, print.simulation());  // checks the initial overlaps: no throw
+  for (int k = 0; k < 100; ++k) print.advance();
+  CHECK_NOTHROW(health.check(print.simulation()));
 }
