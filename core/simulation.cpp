@@ -25,6 +25,7 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
                         static_cast<int>(r.profile.size()), r.material});
   if (setup_.fields) fields_.emplace(*setup_.fields);
   contacts_.resize_spheres(p_.sphere_total());
+  point_bodies_ = all_point_bodies();
   sync_spheres();
   rebuild();
   compute_loads(0.0, 0.0);  // a(0); no history increment for the initial evaluation
@@ -50,11 +51,24 @@ void Simulation::step() {
 
 void Simulation::after_insertion() {
   contacts_.append_spheres(p_.sphere_total());
+  point_bodies_ = all_point_bodies();
   sync_spheres();
   rebuild();
 }
 
-void Simulation::sync_spheres() { kernels::sync_spheres(p_.bodies(), p_.kinematics()); }
+void Simulation::sync_spheres() {
+  if (point_bodies_)
+    kernels::sync_point_spheres(p_.bodies(), p_.kinematics());
+  else
+    kernels::sync_spheres(p_.bodies(), p_.kinematics());
+}
+
+bool Simulation::all_point_bodies() const {
+  if (p_.sphere_total() != p_.body_count()) return false;  // each body has one sphere, in order
+  for (std::size_t i = 0; i < p_.sphere_total(); ++i)
+    if (p_.offset_x[i] != 0.0 || p_.offset_y[i] != 0.0) return false;
+  return true;
+}
 
 bool Simulation::needs_rebuild() const {
   if (setup_.rebuild_every > 0 && step_ % static_cast<std::uint64_t>(setup_.rebuild_every) == 0)
@@ -113,7 +127,10 @@ void Simulation::compute_loads(double t_loads, double history_dt) {
     kernels::add_boundary_forces(s, setup_.walls.data(), static_cast<int>(setup_.walls.size()),
                                  rollers_.data(), static_cast<int>(rollers_.size()), laws,
                                  history_dt, contacts_.boundary_state(), f);
-  kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
+  if (point_bodies_)
+    kernels::reduce_point_loads(p_.bodies(), f, setup_.gx, setup_.gy);
+  else
+    kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
   if (fields_) fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
 }
 

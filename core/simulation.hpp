@@ -98,10 +98,13 @@ class Simulation {
     a("gx", setup_.gx);
     a("gy", setup_.gy);
     a.fields("roller_angles", rollers_, &kernels::Roller::angle);
+    point_bodies_ = all_point_bodies();  // a restored store may have another shape
   }
 
  private:
   void sync_spheres();
+  /// Every body one sphere at its centre, sphere i of body i (the point-body kernels apply).
+  bool all_point_bodies() const;
   void after_insertion();
   bool needs_rebuild() const;
   void rebuild();
@@ -116,6 +119,7 @@ class Simulation {
   kernels::NeighborScratch scratch_;
   std::vector<double> x_at_build_, y_at_build_;
   std::uint64_t step_ = 0, rebuilds_ = 0, removed_ = 0;
+  bool point_bodies_ = false;  ///< all_point_bodies(), kept with the store's shape
 };
 
 }  // namespace tonerdem

@@ -70,6 +70,26 @@ void sync_spheres(const BodyView& b, SphereKinematics s) {
   }
 }
 
+void sync_point_spheres(const BodyView& b, SphereKinematics s) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    s.x[i] = b.x[i];
+    s.y[i] = b.y[i];
+    s.vx[i] = b.vx[i];
+    s.vy[i] = b.vy[i];
+    s.omega[i] = b.omega[i];
+  }
+}
+
+void reduce_point_loads(BodyView b, const SphereForces& f, double gx, double gy) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < b.n; ++i) {
+    b.fx[i] = b.mass[i] * gx + f.fx[i];
+    b.fy[i] = b.mass[i] * gy + f.fy[i];
+    b.torque[i] = 0.0 + f.torque[i];
+  }
+}
+
 void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
                        double gy) {
 #pragma omp parallel for schedule(static)

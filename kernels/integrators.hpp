@@ -23,4 +23,10 @@ void sync_spheres(const BodyView& b, SphereKinematics s);
 void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
                        double gy);
 
+/// The same two mappings when every body is one sphere at its centre of mass and sphere i belongs
+/// to body i (a point-body store: hex2d, single-sphere toner): straight column copies, no
+/// indirection, no rotation. Identical results to the general forms.
+void sync_point_spheres(const BodyView& b, SphereKinematics s);
+void reduce_point_loads(BodyView b, const SphereForces& f, double gx, double gy);
+
 }  // namespace tonerdem::kernels

@@ -93,7 +93,8 @@ TEST_CASE("supply layers stop at the opposite roller where the nip is narrower t
           -1e-9 * p.radius[k]);
     if (k < drum_spheres) continue;
     // the roller's layer leaves the drum's layer its thickness: it ends that far from the drum
-    const double to_drum = gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, drum.cy, drum.radius);
+    const double to_drum =
+        gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, drum.cy, drum.radius);
     CHECK(to_drum >= c.print.inflow_thickness * (1.0 - 1e-9));
     const double top =
         gap_to_cylinder(p.sx[k], p.sy[k], p.radius[k], 0.0, roller.cy, roller.radius) +
