@@ -107,6 +107,9 @@ void Simulation::remove_outflow() {
 
 void Simulation::rebuild() {
   remove_outflow();
+  // Both ways of summing the pair loads add in the same order (bitwise equal); the serial scatter
+  // wins when few listed pairs touch. Decided from the list being replaced, once per rebuild.
+  scatter_sums_ = 4 * contacts_.touching_pairs() < contacts_.pair_count();
   std::vector<kernels::SpherePair> pairs;
   kernels::find_pairs(p_.spheres(), setup_.box, setup_.skin, scratch_, pairs);
   contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());
@@ -121,8 +124,11 @@ void Simulation::compute_loads(double t_loads, double history_dt) {
   kernels::PairState ps = contacts_.pair_state();
   kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps);
   const kernels::SphereForces f = p_.sphere_forces();
-  kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(), ps,
-                              f);
+  if (scatter_sums_)
+    kernels::scatter_pair_forces(s.n, ps, f);
+  else
+    kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(),
+                                ps, f);
   if (!setup_.walls.empty() || !rollers_.empty())
     kernels::add_boundary_forces(s, setup_.walls.data(), static_cast<int>(setup_.walls.size()),
                                  rollers_.data(), static_cast<int>(rollers_.size()), laws,

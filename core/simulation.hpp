@@ -120,6 +120,7 @@ class Simulation {
   std::vector<double> x_at_build_, y_at_build_;
   std::uint64_t step_ = 0, rebuilds_ = 0, removed_ = 0;
   bool point_bodies_ = false;  ///< all_point_bodies(), kept with the store's shape
+  bool scatter_sums_ = false;  ///< sum pair loads by scatter_pair_forces (few touching)
 };
 
 }  // namespace tonerdem

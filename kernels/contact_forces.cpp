@@ -104,6 +104,26 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
   }
 }
 
+void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n_spheres; ++i) {
+    f.fx[i] = 0.0;
+    f.fy[i] = 0.0;
+    f.torque[i] = 0.0;
+  }
+  for (std::size_t k = 0; k < st.n; ++k) {
+    if (!st.touching[k]) continue;
+    const PairResult& r = st.result[k];
+    const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
+    f.fx[a] += r.fx;
+    f.fy[a] += r.fy;
+    f.torque[a] += r.torque_a;
+    f.fx[b] -= r.fx;
+    f.fy[b] -= r.fy;
+    f.torque[b] += r.torque_b;
+  }
+}
+
 namespace {
 
 /// Radial offset of a roller's surface profile at world angle phi (linear interpolation).

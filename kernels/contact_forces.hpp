@@ -54,6 +54,11 @@ ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
 void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
                         const std::uint32_t* entries, const PairState& state, SphereForces f);
 
+/// The same sums bit for bit, as one serial pass over the touching pairs in key order after zeroing
+/// f: in the key-sorted list the pairs of sphere i come in increasing partner ID too (those with a
+/// lower ID have keys (j, i) < (i, k)). Cheaper than the gather when few listed pairs touch.
+void scatter_pair_forces(std::size_t n_spheres, const PairState& state, SphereForces f);
+
 /// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
 struct PlaneWall {
   double px = 0.0, py = 0.0, nx = 0.0, ny = 1.0;

@@ -1,0 +1,53 @@
+// The two ways of summing pair loads per sphere: the gather over incidence lists (parallel) and the
+// serial scatter over the key-sorted pair list. Same order of additions, so the same bits.
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "core/contact_laws.hpp"
+#include "core/contact_store.hpp"
+#include "core/particle_store.hpp"
+#include "core/rng.hpp"
+#include "kernels/contact_forces.hpp"
+#include "kernels/integrators.hpp"
+
+using namespace tonerdem;
+
+TEST_CASE("scattering pair loads gives the gather's sums bit for bit", "[kernels]") {
+  ParticleStore p;
+  for (int i = 0; i < 400; ++i) {  // monomers and dimers, many of them overlapping
+    CounterRng r(5, static_cast<std::uint64_t>(i), RngPurpose::placement);
+    const ClusterTemplate t = i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
+    const auto b = static_cast<std::size_t>(
+        p.add_body(t, r.uniform(2e-6, 5e-6), 1700.0, toner, r.uniform(0.0, 120e-6),
+                   r.uniform(0.0, 120e-6), r.uniform(0.0, 6.3)));
+    p.vx[b] = r.normal();
+    p.vy[b] = r.normal();
+    p.omega[b] = 1e5 * r.normal();
+  }
+  kernels::sync_spheres(p.bodies(), p.kinematics());
+  const kernels::PeriodicBox box{0.0, 0.0, 120e-6, 120e-6};
+  std::vector<kernels::SpherePair> pairs;
+  kernels::NeighborScratch scratch;
+  kernels::find_pairs(p.spheres(), box, 1e-6, scratch, pairs);
+  ContactStore contacts;
+  contacts.adopt_pairs(std::move(pairs), p.sphere_total());
+  ContactLaws laws;
+  laws.set_law(
+      toner, toner,
+      {.k = 600.0, .gamma = 1e-5, .k_s = 170.0, .gamma_s = 5e-6, .mu_s = 0.3, .mu_d = 0.25}, 1e-13,
+      "test");
+  kernels::PairState ps = contacts.pair_state();
+  kernels::compute_pair_forces(p.spheres(), box, laws.view(), 2e-9, ps);
+  const std::size_t touching = contacts.touching_pairs();
+  REQUIRE(touching > 20);  // both kinds of listed pairs are there
+  REQUIRE(touching + 20 < contacts.pair_count());
+
+  const std::size_t n = p.sphere_total();
+  std::vector<double> gx(n, 7.0), gy(n, 7.0), gt(n, 7.0), sx(n, 7.0), sy(n, 7.0), st(n, 7.0);
+  kernels::gather_pair_forces(n, contacts.incidence_offsets(), contacts.incidence_entries(), ps,
+                              {gx.data(), gy.data(), gt.data()});
+  kernels::scatter_pair_forces(n, ps, {sx.data(), sy.data(), st.data()});
+  CHECK(sx == gx);
+  CHECK(sy == gy);
+  CHECK(st == gt);
+}
