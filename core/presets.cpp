@@ -17,9 +17,11 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kPresets{
      "[print]\n"
      "tail = 0.02e-3\n"},
     {"paper",
-     // The papers' scale: ~10,000 particles over ~15 ms of process time, 50 prints: larger
-     // rollers and a 6 mm window, a 55 um toner layer on the DI-drum and a 300 um magnetic brush
-     // on the imaging roller, a 32-pixel line recorded 2.5 mm downstream of the nip.
+     // The papers' process scale: ~15 ms of process time, 50 prints, larger rollers and a 6 mm
+     // window, a 55 um toner layer on the DI-drum, a 32-pixel line recorded 2.5 mm downstream of
+     // the nip. Not their ~10,000 particles (~750 at t = 0, ~1,500 once the window is full): a
+     // magnetic brush on the imaging roller thick enough for that jams the 60 um nip
+     // (docs/PERFORMANCE.md §5), so the roller carries no layer, as in the default.
      "[rollers]\n"
      "imaging_radius = 0.02\n"
      "drum_radius = 0.03\n"
@@ -29,8 +31,6 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kPresets{
      "[print]\n"
      "inflow_thickness = 55e-6\n"
      "inflow_packing = 0.6\n"
-     "roller_inflow_thickness = 300e-6\n"
-     "roller_inflow_packing = 0.5\n"
      "line_pixels = 32\n"
      "line_start = 1.5e-3\n"
      "record_x = 2.5e-3\n"},

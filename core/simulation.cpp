@@ -107,9 +107,9 @@ void Simulation::remove_outflow() {
 
 void Simulation::rebuild() {
   remove_outflow();
-  // Both ways of summing the pair loads add in the same order (bitwise equal); the serial scatter
-  // wins when few listed pairs touch. Decided from the list being replaced, once per rebuild.
-  scatter_sums_ = 4 * contacts_.touching_pairs() < contacts_.pair_count();
+  // Both ways of summing the pair loads add in the same order (bitwise equal). Decided from the
+  // list being replaced, once per rebuild.
+  scatter_sums_ = kernels::scatter_is_cheaper(contacts_.touching_pairs(), contacts_.pair_count());
   std::vector<kernels::SpherePair> pairs;
   kernels::find_pairs(p_.spheres(), setup_.box, setup_.skin, scratch_, pairs);
   contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());

@@ -1,5 +1,7 @@
 #include "kernels/contact_forces.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -122,6 +124,10 @@ void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForce
     f.fy[b] -= r.fy;
     f.torque[b] += r.torque_b;
   }
+}
+
+bool scatter_is_cheaper(std::size_t touching, std::size_t listed) {
+  return omp_get_max_threads() == 1 && 4 * touching < listed;
 }
 
 namespace {

@@ -59,6 +59,11 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
 /// lower ID have keys (j, i) < (i, k)). Cheaper than the gather when few listed pairs touch.
 void scatter_pair_forces(std::size_t n_spheres, const PairState& state, SphereForces f);
 
+/// Whether the scatter beats the gather for a list with `touching` of `listed` pairs touching: when
+/// few touch and the loop runs on one thread (the scatter is serial; with two threads the parallel
+/// gather wins on hex2d sparse, docs/PERFORMANCE.md §1).
+bool scatter_is_cheaper(std::size_t touching, std::size_t listed);
+
 /// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
 struct PlaneWall {
   double px = 0.0, py = 0.0, nx = 0.0, ny = 1.0;

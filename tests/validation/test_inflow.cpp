@@ -133,10 +133,10 @@ TEST_CASE("the nip with fields steps with an empty window", "[print][fields]") {
   CHECK(sim.particles().body_count() == 0);
 }
 
-TEST_CASE("the paper preset's print starts with no particle inside a roller", "[print][fields]") {
+TEST_CASE("the paper preset's print starts healthy", "[print][fields]") {
   const Config c = load_config_with_preset("paper", "");
   LinePrint print(c, 0);
-  REQUIRE(print.bodies_initial() > 1000);
+  REQUIRE(print.bodies_initial() > 500);
   HealthMonitor health(c.health, print.simulation());  // checks the initial overlaps: no throw
   for (int k = 0; k < 100; ++k) print.advance();
   CHECK_NOTHROW(health.check(print.simulation()));
