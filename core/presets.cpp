@@ -18,14 +18,15 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kPresets{
      "tail = 0.02e-3\n"},
     {"paper",
      // The papers' process scale: ~15 ms of process time, 50 prints, larger rollers and a 6 mm
-     // window, a 55 um toner layer on the DI-drum, a 32-pixel line recorded 2.5 mm downstream of
-     // the nip. Not their ~10,000 particles (~750 at t = 0, ~1,500 once the window is full): a
-     // magnetic brush on the imaging roller thick enough for that jams the 60 um nip
-     // (docs/PERFORMANCE.md §5), so the roller carries no layer, as in the default.
+     // window, a 55 um toner layer on the DI-drum (on the roller it settles to ~45 um, so the gap
+     // is 50 um: at 60 um a print lifted 8 particles), a 32-pixel line recorded 2.5 mm downstream
+     // of the nip. Not their ~10,000 particles (~750 at t = 0, ~1,750 at the end): a magnetic
+     // brush on the imaging roller thick enough for that jams the nip (docs/robustness.md), so
+     // the roller carries no layer, as in the default.
      "[rollers]\n"
      "imaging_radius = 0.02\n"
      "drum_radius = 0.03\n"
-     "gap = 60e-6\n"
+     "gap = 50e-6\n"
      "[domain]\n"
      "width = 6e-3\n"
      "[print]\n"
