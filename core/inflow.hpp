@@ -5,8 +5,8 @@
 // the surface's direction). Where the two rollers come closer than the layer is thick, the layer
 // stops at the opposite roller (the nip meters it); the DI-drum's layer takes that clearance first
 // and the imaging roller's gets what is left. At t = 0 the layer covers the surface up to the nip;
-// then a new slab
-// enters at the upstream edge each time the surface has advanced one slab length. Each slab's
+// then a new slab enters at the upstream edge each time the surface has advanced one slab length.
+// Each slab's
 // random draws come from its own counter-based stream (seed, member, surface, slab), so a member's
 // supply is reproducible.
 #include <cstdint>
@@ -70,9 +70,9 @@ class LayerInflow {
 
   Config c_;
   std::uint64_t member_;
-  double cy_, radius_, omega_, side_;  ///< centre y, radius, angular velocity, +1 up / -1 down
+  double cy_, radius_, omega_, side_;     ///< centre y, radius, angular velocity, +1 up / -1 down
   double opposite_cy_, opposite_radius_;  ///< the other roller
-  double reserved_;  ///< clearance left to the other roller's layer [m]
+  double reserved_;                       ///< clearance left to the other roller's layer [m]
   double speed_, thickness_, packing_;
   RngPurpose purpose_;
   double slab_ = 0.0, x_in_ = 0.0;

@@ -86,7 +86,7 @@ void reduce_point_loads(BodyView b, const SphereForces& f, double gx, double gy)
   for (std::size_t i = 0; i < b.n; ++i) {
     b.fx[i] = b.mass[i] * gx + f.fx[i];
     b.fy[i] = b.mass[i] * gy + f.fy[i];
-    b.torque[i] = 0.0 + f.torque[i];
+    b.torque[i] = 0.0 + f.torque[i];  // as reduce_body_loads: 0 + t, a -0 sum becomes +0
   }
 }
 

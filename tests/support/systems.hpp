@@ -69,6 +69,21 @@ inline Simulation make_cluster_gas(const GasOptions& o, double dt = 2e-9) {
   return Simulation(std::move(g.particles), std::move(g.setup));
 }
 
+/// n bodies at random in [0, lx) x [0, ly), radii in [2, 5] um, every other one a dimer when
+/// `clusters`; overlaps are not avoided.
+inline ParticleStore random_spheres(int n, double lx, double ly, std::uint64_t seed,
+                                    bool clusters) {
+  ParticleStore p;
+  for (int i = 0; i < n; ++i) {
+    CounterRng r(seed, static_cast<std::uint64_t>(i), RngPurpose::placement);
+    const ClusterTemplate t =
+        clusters && i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
+    p.add_body(t, r.uniform(2e-6, 5e-6), 1700.0, toner, r.uniform(0.0, lx), r.uniform(0.0, ly),
+               r.uniform(0.0, 6.3));
+  }
+  return p;
+}
+
 /// Total linear momentum and angular momentum about the origin (orbital + spin).
 struct Momenta {
   double px = 0, py = 0, lz = 0, scale_p = 0, scale_l = 0;

@@ -5,24 +5,11 @@
 #include "core/particle_store.hpp"
 #include "core/rng.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "support/systems.hpp"
 
 using namespace tonerdem;
 
-namespace {
-
-ParticleStore random_spheres(int n, double lx, double ly, std::uint64_t seed, bool clusters) {
-  ParticleStore p;
-  for (int i = 0; i < n; ++i) {
-    CounterRng r(seed, static_cast<std::uint64_t>(i), RngPurpose::placement);
-    const ClusterTemplate t =
-        clusters && i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
-    p.add_body(t, r.uniform(2e-6, 5e-6), 1700.0, toner, r.uniform(0.0, lx), r.uniform(0.0, ly),
-               r.uniform(0.0, 6.3));
-  }
-  return p;
-}
-
-}  // namespace
+using testing::random_spheres;
 
 TEST_CASE("cell list equals brute force", "[neighbor]") {
   const bool periodic = GENERATE(false, true);

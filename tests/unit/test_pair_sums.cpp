@@ -9,17 +9,14 @@
 #include "core/rng.hpp"
 #include "kernels/contact_forces.hpp"
 #include "kernels/integrators.hpp"
+#include "support/systems.hpp"
 
 using namespace tonerdem;
 
 TEST_CASE("scattering pair loads gives the gather's sums bit for bit", "[kernels]") {
-  ParticleStore p;
-  for (int i = 0; i < 400; ++i) {  // monomers and dimers, many of them overlapping
-    CounterRng r(5, static_cast<std::uint64_t>(i), RngPurpose::placement);
-    const ClusterTemplate t = i % 2 ? ClusterTemplate::dimer(0.7) : ClusterTemplate::single();
-    const auto b = static_cast<std::size_t>(
-        p.add_body(t, r.uniform(2e-6, 5e-6), 1700.0, toner, r.uniform(0.0, 120e-6),
-                   r.uniform(0.0, 120e-6), r.uniform(0.0, 6.3)));
+  ParticleStore p = testing::random_spheres(400, 120e-6, 120e-6, 5, true);  // many overlapping
+  for (std::size_t b = 0; b < p.body_count(); ++b) {
+    CounterRng r(5, b, RngPurpose::velocity);
     p.vx[b] = r.normal();
     p.vy[b] = r.normal();
     p.omega[b] = 1e5 * r.normal();
