@@ -121,8 +121,11 @@ struct ElectricConfig {
 /// A line print (`tonerdem print`, `tonerdem ensemble`; docs/PHYSICS.md §9).
 struct PrintConfig {
   double resolution_dpi = 600.0;  ///< pixel pitch 25.4 mm / dpi (42.3 um at 600 dpi)
-  std::int64_t line_pixels = 4;   ///< line length in pixels along the drum
-  double line_start = 0.3e-3;     ///< time the track switches on [s] (the nip fills before)
+  std::int64_t line_pixels = 16;  ///< line length in pixels along the drum
+  /// Time the track switches on [s]: after the layers' front (at the nip at t = 0) has left the
+  /// window (its downstream half: 1.67 ms at the default speed), so the line prints into the
+  /// steady nip, not the start-up transient.
+  double line_start = 2.0e-3;
   double tail = 0.1e-3;  ///< simulated time after the line's end has passed the recorder [s]
   double inflow_thickness = 29e-6;       ///< toner layer on the DI-drum entering the window [m]
   double inflow_packing = 0.5;           ///< area fraction of that layer [-]

@@ -244,7 +244,7 @@ constexpr auto print_fields = std::to_array<Field<Pri>>({
      "print resolution (pixel pitch 25.4 mm / dpi)"},
     {"line_pixels", &Pri::line_pixels, at_least_one, "", "line length in pixels along the drum"},
     {"line_start", &Pri::line_start, non_negative, "s",
-     "time the track switches on (the nip fills before)"},
+     "time the track switches on (after the window has filled: the steady nip)"},
     {"tail", &Pri::tail, non_negative, "s",
      "time simulated after the line's end passed the recorder"},
     {"inflow_thickness", &Pri::inflow_thickness, positive, "m",

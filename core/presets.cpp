@@ -13,9 +13,11 @@ namespace {
 constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kPresets{{
     {"default", ""},
     {"quick",
-     // The default nip and line, 50 prints, with a shorter tail after the line.
+     // The default nip and line with a shorter tail after the line, and 20 prints instead of 50
+     // (a print takes ~1 min on one core).
      "[print]\n"
-     "tail = 0.02e-3\n"},
+     "tail = 0.02e-3\n"
+     "members = 20\n"},
     {"paper",
      // The papers' process scale: ~15 ms of process time, 50 prints, larger rollers and a 6 mm
      // window, a 55 um toner layer on the DI-drum (on the roller it settles to ~45 um, so the gap

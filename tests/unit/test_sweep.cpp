@@ -26,6 +26,7 @@ TEST_CASE("presets overlay the default and a file's keys override the preset's",
   CHECK(load_config_with_preset("default", "") == load_config_with_preset("default", ""));
   const Config quick = load_config_with_preset("quick", "");
   CHECK(quick.print.tail < Config{}.print.tail);
+  CHECK(quick.print.members < Config{}.print.members);
   CHECK(quick.rollers == Config{}.rollers);  // the same nip
   const Config paper = load_config_with_preset("paper", "");
   CHECK(paper.domain.width > Config{}.domain.width);

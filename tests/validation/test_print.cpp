@@ -26,6 +26,20 @@ TEST_CASE("the print plan: line length from pixels and resolution, the schedule"
   CHECK(p.duration > p.track_off + p.record_x / p.drum_speed);
 }
 
+TEST_CASE("the default line prints into the steady nip, and is longer than the nip shifts it",
+          "[print]") {
+  // The layers reach the nip at t = 0 and their front crosses the window's downstream half at the
+  // surface speed; before that the nip is still filling, and a line switched on then prints the
+  // start-up transient (docs/VALIDATION.md section 7.2). The edges come out shifted
+  // upstream by up to ~300 um (the reach of the chains downstream of the nip), so the line must
+  // be longer than that for a plateau between its edges.
+  const Config c;
+  const PrintPlan p = plan_print(c);
+  CHECK(p.track_on > 0.5 * c.domain.width / c.rollers.drum_surface_speed);  // 1.67 ms
+  CHECK(p.line_length > 2.0 * 300e-6);
+  CHECK(p.curve_x0 + p.curve_bins * c.print.coverage_bin > p.drum_speed * p.track_off);
+}
+
 TEST_CASE("the print plan refuses prints too long to count or bin", "[print][input]") {
   Config c;
   c.print.line_pixels = 1000000000000000000;  // 4.2e13 m of line
