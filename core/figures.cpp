@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/plot/charts.hpp"
-
 namespace tonerdem {
 namespace {
 
@@ -16,10 +14,16 @@ double crossing_um(const analysis::EdgeFit& e, double q) {
   return (e.curve.centre + offset) * 1e6;
 }
 
+/// The coverage there [%].
+double crossing_level(const analysis::EdgeFit& e, double q) {
+  return 100.0 * (e.curve.baseline + q * e.curve.amplitude);
+}
+
 }  // namespace
 
-void write_coverage_png(const std::string& png, const std::vector<analysis::CoverageCurve>& members,
-                        const analysis::CoverageCurve& average, const analysis::LineFit& fit) {
+plot::CoverageFigure coverage_figure(const std::vector<analysis::CoverageCurve>& members,
+                                     const analysis::CoverageCurve& average,
+                                     const analysis::LineFit& fit) {
   plot::CoverageFigure f;
   f.title = "Averaged coverage of " + std::to_string(members.size()) + " line prints";
   const std::size_t n = average.value.size();
@@ -27,9 +31,8 @@ void write_coverage_png(const std::string& png, const std::vector<analysis::Cove
     const double x = average.centre(i);
     f.x_um.push_back(x * 1e6);
     f.coverage.push_back(100.0 * average.value[i]);
-    // Each fit scaled so its amplitude is 100% (the papers' convention for edge sharpness).
-    f.front_fit.push_back(100.0 * fit.front.curve(x) / fit.front.curve.amplitude);
-    f.back_fit.push_back(100.0 * fit.back.curve(x) / fit.back.curve.amplitude);
+    f.front_fit.push_back(100.0 * fit.front.curve(x));
+    f.back_fit.push_back(100.0 * fit.back.curve(x));
   }
   for (const analysis::CoverageCurve& m : members) {
     std::vector<double> v;
@@ -40,9 +43,18 @@ void write_coverage_png(const std::string& png, const std::vector<analysis::Cove
   f.front_x90 = crossing_um(fit.front, 0.9);
   f.back_x90 = crossing_um(fit.back, 0.9);
   f.back_x10 = crossing_um(fit.back, 0.1);
+  f.front_y10 = crossing_level(fit.front, 0.1);
+  f.front_y90 = crossing_level(fit.front, 0.9);
+  f.back_y10 = crossing_level(fit.back, 0.1);
+  f.back_y90 = crossing_level(fit.back, 0.9);
   f.front_sharpness = fit.front.sharpness_um();
   f.back_sharpness = fit.back.sharpness_um();
-  plot::plot_coverage(png, f);
+  return f;
+}
+
+void write_coverage_png(const std::string& png, const std::vector<analysis::CoverageCurve>& members,
+                        const analysis::CoverageCurve& average, const analysis::LineFit& fit) {
+  plot::plot_coverage(png, coverage_figure(members, average, fit));
 }
 
 void write_nip_snapshot_png(const std::string& png, const ParticleStore& p, const Config& c,

@@ -8,11 +8,15 @@
 #include "core/config.hpp"
 #include "core/force_map.hpp"
 #include "core/particle_store.hpp"
+#include "core/plot/charts.hpp"
 
 namespace tonerdem {
 
-/// The averaged coverage (and the members' curves, faintly) with both sigmoid fits and their
-/// 10%/90% marks.
+/// The averaged coverage (and the members' curves, faintly) with both sigmoid fits over the data,
+/// unscaled, and their 10%/90% marks at 10% and 90% of each fit's own plateau.
+plot::CoverageFigure coverage_figure(const std::vector<analysis::CoverageCurve>& members,
+                                     const analysis::CoverageCurve& average,
+                                     const analysis::LineFit& fit);
 void write_coverage_png(const std::string& png, const std::vector<analysis::CoverageCurve>& members,
                         const analysis::CoverageCurve& average, const analysis::LineFit& fit);
 

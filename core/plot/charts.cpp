@@ -84,13 +84,6 @@ void plot_coverage(const std::string& png, const CoverageFigure& f) {
       f.width, f.height, {f.title, f.x_label, "coverage (%)", {xs.lo, xs.hi}, {-3.0, 105.0}, s});
   Canvas c(ch.width(), ch.height());
   ch.draw_grid(c);
-  const Frame& fr = ch.frame();
-  for (double level : {10.0, 90.0}) {
-    const double y = std::floor(ch.to_px(0.0, level).y) + 0.5;
-    c.line({double(fr.x0), y}, {double(fr.x1), y}, {{150, 150, 150}, 1.0, 1.0, 5.0 * s, 3.0 * s});
-    c.text({fr.x0 + 3.0 * s, y - 3.0 * s}, level < 50 ? "10%" : "90%", label_grey, s, Align::start,
-           Align::end);
-  }
   ch.clip_to_frame(c);
   for (const auto& m : f.members) c.polyline(curve_px(ch, f.x_um, m), {{90, 90, 90}, 1.0, 0.16});
   const std::vector<Point> average = curve_px(ch, f.x_um, f.coverage);
@@ -108,10 +101,11 @@ void plot_coverage(const std::string& png, const CoverageFigure& f) {
   const struct {
     double x, level;
     Rgb color;
-  } marks[] = {{f.front_x10, 10, front},
-               {f.front_x90, 90, front},
-               {f.back_x10, 10, back},
-               {f.back_x90, 90, back}};
+  } marks[] = {{f.front_x10, f.front_y10, front},
+               {f.front_x90, f.front_y90, front},
+               {f.back_x10, f.back_y10, back},
+               {f.back_x90, f.back_y90, back}};
+  // Each fit's 10% and 90% points (of its own plateau above its baseline), dropped to the axis.
   for (const auto& m : marks) {
     if (!std::isfinite(m.x)) continue;
     const Point p = ch.to_px(m.x, m.level);

@@ -26,6 +26,9 @@ struct CoverageFigure {
   std::vector<double> front_fit, back_fit;      ///< the sigmoid fits sampled at x_um (empty: none)
   double front_x10 = unset, front_x90 = unset;  ///< where the front fit crosses 10 % and 90 % [µm]
   double back_x10 = unset, back_x90 = unset;    ///< the same for the back edge [µm]
+  /// The coverage [%] at those points: 10% and 90% of each fit's plateau above its baseline (the
+  /// papers scale the plateau to 100%; the fits are drawn over the data, unscaled).
+  double front_y10 = 10.0, front_y90 = 90.0, back_y10 = 10.0, back_y90 = 90.0;
   double front_sharpness = unset, back_sharpness = unset;  ///< 10-90 % distances [µm]
   int width = 1200, height = 750;                          ///< pixels
 };
