@@ -6,9 +6,8 @@
 // stops at the opposite roller (the nip meters it); the DI-drum's layer takes that clearance first
 // and the imaging roller's gets what is left. At t = 0 the layer covers the surface up to the nip;
 // then a new slab enters at the upstream edge each time the surface has advanced one slab length.
-// Each slab's
-// random draws come from its own counter-based stream (seed, member, surface, slab), so a member's
-// supply is reproducible.
+// Each slab's random draws come from its own counter-based stream (seed, member, surface, slab), so
+// a member's supply is reproducible.
 #include <cstdint>
 #include <optional>
 #include <vector>
