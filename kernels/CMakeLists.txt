@@ -3,3 +3,6 @@ file(GLOB_RECURSE kernel_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(tonerdem_kernels STATIC ${kernel_sources})
 target_include_directories(tonerdem_kernels PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tonerdem_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE tonerdem_warnings)
+# sqrt without the errno branch, so that loops of square roots vectorise (the results are the same:
+# no argument is negative).
+target_compile_options(tonerdem_kernels PRIVATE -fno-math-errno)

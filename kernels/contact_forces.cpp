@@ -9,38 +9,69 @@ namespace tonerdem::kernels {
 
 namespace {
 
-/// The pair loop; `law_of(a, b)` picks the material pair's law (hoisted when all spheres share
-/// one).
+/// Pairs per block of the pair loop: the block's geometry (~9 KB) stays in L1.
+constexpr std::size_t pair_block = 256;
+
+/// The touching pairs of one block: their index and geometry, filled by the distance pass.
+struct TouchingBlock {
+  std::uint32_t n = 0;
+  std::uint32_t k[pair_block];
+  double dx[pair_block], dy[pair_block], r[pair_block], inv_r[pair_block];
+};
+
+/// The pair loop over blocks in three passes: distances (resets the pairs out of reach and
+/// compacts those within it), r and 1/r of the compacted pairs (independent iterations, which
+/// vectorise: the divider's latency no longer stalls each pair), then the contact law. The
+/// arithmetic of each pair is that of one pass; only the order of evaluation differs.
+/// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one).
 template <class LawOf>
-void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
-               PairState& st) {
-  const std::size_t n = st.n;
+void pair_loop(const SphereView& shared_s, const PeriodicBox& shared_box, LawOf shared_law_of,
+               double dt, const PairState& shared_st) {
+  const std::size_t n = shared_st.n, n_blocks = (n + pair_block - 1) / pair_block;
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
-    const ContactLaw& law = law_of(a, b);
-    const double dx = box.dx(s.x[b] - s.x[a]), dy = box.dy(s.y[b] - s.y[a]);
-    const double r2 = dx * dx + dy * dy, sum_r = s.radius[a] + s.radius[b];
-    const double reach = sum_r + law.reach();
-    if (r2 >= reach * reach) {
-      st.eta[k] = 0.0;
-      st.touching[k] = 0;
-      continue;
+  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+    // Copies private to the thread: the compiler may keep them in registers across the stores
+    // (the shared originals are reached through a pointer that every store might alias).
+    const SphereView s = shared_s;
+    const PeriodicBox box = shared_box;
+    const PairState st = shared_st;
+    const LawOf law_of = shared_law_of;
+    TouchingBlock t;
+    const std::size_t k0 = blk * pair_block, k1 = k0 + pair_block < n ? k0 + pair_block : n;
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
+      const double dx = box.dx(s.x[b] - s.x[a]), dy = box.dy(s.y[b] - s.y[a]);
+      const double r2 = dx * dx + dy * dy;
+      const double reach = s.radius[a] + s.radius[b] + law_of(a, b).reach();
+      const bool within = r2 < reach * reach;
+      st.touching[k] = within;
+      if (!within) st.eta[k] = 0.0;
+      t.k[t.n] = static_cast<std::uint32_t>(k);
+      t.dx[t.n] = dx;
+      t.dy[t.n] = dy;
+      t.r[t.n] = r2;
+      t.n += within;
     }
-    const double r = std::sqrt(r2), inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r;  // from a to b; s = (-ny, nx)
-    const double xi = sum_r - r;
-    const double dvx = s.vx[b] - s.vx[a], dvy = s.vy[b] - s.vy[a];
-    const double v_n = dvx * nx + dvy * ny;
-    // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
-    const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
-    const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
-    const double r_star = s.radius[a] * s.radius[b] / sum_r;
-    const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
-    // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
-    st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s,
-                    -l_b * f.f_s};
-    st.touching[k] = 1;
+    for (std::uint32_t j = 0; j < t.n; ++j) {
+      t.r[j] = std::sqrt(t.r[j]);
+      t.inv_r[j] = 1.0 / t.r[j];
+    }
+    for (std::uint32_t j = 0; j < t.n; ++j) {
+      const std::uint32_t k = t.k[j], a = st.pairs[k].a, b = st.pairs[k].b;
+      const ContactLaw& law = law_of(a, b);
+      const double r = t.r[j], nx = t.dx[j] * t.inv_r[j], ny = t.dy[j] * t.inv_r[j];  // a to b
+      const double xi = s.radius[a] + s.radius[b] - r;
+      const double dvx = s.vx[b] - s.vx[a], dvy = s.vy[b] - s.vy[a];
+      const double v_n = dvx * nx + dvy * ny;
+      // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
+      const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
+      const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
+      const double r_star = s.radius[a] * s.radius[b] / (s.radius[a] + s.radius[b]);
+      const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
+      // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
+      st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s,
+                      -l_b * f.f_s};
+    }
   }
 }
 
@@ -53,7 +84,7 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
   if (uniform && s.n > 0) {
     const ContactLaw law = laws(s.material[0], s.material[0]);
     pair_loop(
-        s, box, [&law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
+        s, box, [law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
   } else {
     pair_loop(
         s, box,
