@@ -14,11 +14,12 @@ struct PeriodicBox {
   /// Minimum-image difference along one dimension, for |d| < 1.5 period (positions are wrapped
   /// every step and clustered spheres lie within a particle size of their wrapped body).
   static double min_image(double d, double period) {
-    if (period > 0.0) {
-      if (d > 0.5 * period) return d - period;
-      if (d < -0.5 * period) return d + period;
-    }
-    return d;
+    // Selects, not branches (the pair loop meets the three cases in no predictable order);
+    // d - (0.0 - 0.0) is d exactly, -0.0 included. For period = 0 neither shift applies.
+    const double half = 0.5 * period;
+    const double down = d > half && period > 0.0 ? period : 0.0;
+    const double up = d < -half && period > 0.0 ? period : 0.0;
+    return d - (down - up);
   }
   double dx(double d) const { return min_image(d, period_x); }
   double dy(double d) const { return min_image(d, period_y); }

@@ -132,3 +132,20 @@ TEST_CASE("the blocked pair loop gives the pair-by-pair contact law bit for bit"
   REQUIRE(adhesive_gaps > 0);      // pairs held across a gap by adhesion
   CHECK(mismatches == 0);
 }
+
+TEST_CASE("the minimum image is d, d - L or d + L exactly", "[kernels]") {
+  const double period = 37e-6, half = 0.5 * period;
+  const double cases[] = {0.0,          -0.0,          1e-9,
+                          -1e-9,        half,          -half,
+                          half + 1e-12, -half - 1e-12, std::nextafter(half, 1.0),
+                          1.2 * period, -1.2 * period, 0.3 * period};
+  for (const double d : cases) {
+    CAPTURE(d);
+    const double expected = d > half ? d - period : d < -half ? d + period : d;
+    const double got = kernels::PeriodicBox::min_image(d, period);
+    CHECK(got == expected);
+    CHECK(std::signbit(got) == std::signbit(expected));   // -0.0 stays -0.0
+    CHECK(kernels::PeriodicBox::min_image(d, 0.0) == d);  // not periodic
+    CHECK(std::signbit(kernels::PeriodicBox::min_image(d, 0.0)) == std::signbit(d));
+  }
+}
