@@ -115,6 +115,7 @@ void Simulation::rebuild() {
   contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());
   x_at_build_ = p_.sx;
   y_at_build_ = p_.sy;
+  material_ = kernels::shared_material(p_.spheres());
   ++rebuilds_;
 }
 
@@ -122,7 +123,7 @@ void Simulation::compute_loads(double t_loads, double history_dt) {
   const kernels::SphereView s = p_.spheres();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
-  kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps);
+  kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
   const kernels::SphereForces f = p_.sphere_forces();
   if (scatter_sums_)
     kernels::scatter_pair_forces(s.n, ps, f);

@@ -99,6 +99,7 @@ class Simulation {
     a("gy", setup_.gy);
     a.fields("roller_angles", rollers_, &kernels::Roller::angle);
     point_bodies_ = all_point_bodies();  // a restored store may have another shape
+    material_ = kernels::shared_material(p_.spheres());
   }
 
  private:
@@ -119,8 +120,9 @@ class Simulation {
   kernels::NeighborScratch scratch_;
   std::vector<double> x_at_build_, y_at_build_;
   std::uint64_t step_ = 0, rebuilds_ = 0, removed_ = 0;
-  bool point_bodies_ = false;  ///< all_point_bodies(), kept with the store's shape
-  bool scatter_sums_ = false;  ///< sum pair loads by scatter_pair_forces (few touching)
+  bool point_bodies_ = false;             ///< all_point_bodies(), kept with the store's shape
+  bool scatter_sums_ = false;             ///< sum pair loads by scatter_pair_forces (few touching)
+  std::optional<std::uint8_t> material_;  ///< kernels::shared_material, kept from the last rebuild
 };
 
 }  // namespace tonerdem

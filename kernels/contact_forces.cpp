@@ -77,12 +77,17 @@ void pair_loop(const SphereView& shared_s, const PeriodicBox& shared_box, LawOf 
 
 }  // namespace
 
+std::optional<std::uint8_t> shared_material(const SphereView& s) {
+  if (s.n == 0) return std::nullopt;
+  for (std::size_t i = 1; i < s.n; ++i)
+    if (s.material[i] != s.material[0]) return std::nullopt;
+  return s.material[0];
+}
+
 void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
-                         double dt, PairState& st) {
-  bool uniform = true;
-  for (std::size_t i = 1; i < s.n && uniform; ++i) uniform = s.material[i] == s.material[0];
-  if (uniform && s.n > 0) {
-    const ContactLaw law = laws(s.material[0], s.material[0]);
+                         double dt, PairState& st, std::optional<std::uint8_t> material) {
+  if (material) {
+    const ContactLaw law = laws(*material, *material);
     pair_loop(
         s, box, [law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
   } else {
@@ -93,6 +98,11 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
         },
         dt, st);
   }
+}
+
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& st) {
+  compute_pair_forces(s, box, laws, dt, st, shared_material(s));
 }
 
 ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,

@@ -4,6 +4,7 @@
 // loops are data-parallel without atomics; forces are summed per sphere in a fixed order
 // (gather_pair_forces), which makes results independent of thread count and storage order.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernels/contact_law.hpp"
@@ -36,7 +37,15 @@ struct PairState {
   PairResult* __restrict result = nullptr;
 };
 
-/// Evaluates every listed pair; contacts that ended have their history reset to 0.
+/// The material all spheres share, or none when they mix (or there are no spheres).
+std::optional<std::uint8_t> shared_material(const SphereView& s);
+
+/// Evaluates every listed pair; contacts that ended have their history reset to 0. `material` is
+/// shared_material(s), which a caller may keep while the spheres stay the same (the law is then
+/// hoisted out of the loop).
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& state, std::optional<std::uint8_t> material);
+/// The same, finding the shared material first.
 void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
                          double dt, PairState& state);
 

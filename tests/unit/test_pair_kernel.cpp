@@ -149,3 +149,11 @@ TEST_CASE("the minimum image is d, d - L or d + L exactly", "[kernels]") {
     CHECK(std::signbit(kernels::PeriodicBox::min_image(d, 0.0)) == std::signbit(d));
   }
 }
+
+TEST_CASE("the shared material is found, or none when the spheres mix", "[kernels]") {
+  ParticleStore p = testing::random_spheres(50, 100e-6, 100e-6, 2, true);
+  CHECK(kernels::shared_material(p.spheres()) == std::optional<std::uint8_t>(toner));
+  p.material[p.sphere_total() - 1] = wall;
+  CHECK_FALSE(kernels::shared_material(p.spheres()).has_value());
+  CHECK_FALSE(kernels::shared_material(ParticleStore{}.spheres()).has_value());
+}
