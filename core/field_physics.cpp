@@ -1,6 +1,7 @@
 #include "core/field_physics.hpp"
 
 #include "core/geometry.hpp"
+#include "kernels/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,8 +45,7 @@ void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& bo
   // length scales (docs/physics-dipoles.md). The magnet's force (eq. 5.19, 5.21) uses the current
   // gradient every step.
   const bool refresh = step % setup_.dipole_interval == 0;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  kernels::parallel_for(n, [&](std::size_t i) {
     const mag::FieldSample s = field.sample(p.x[i], p.y[i]);
     if (refresh) {
       const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
@@ -56,17 +56,16 @@ void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& bo
     const std::array<double, 2> f = mag::magnet_force({p.mag_x[i], p.mag_y[i]}, s.grad);
     p.fx[i] += f[0];
     p.fy[i] += f[1];
-  }
+  });
   if (!setup_.dipoles) return;
   if (refresh)
     dipole_sum_.compute(n, p.body_id.data(), p.x.data(), p.y.data(), p.mag_x.data(), p.mag_y.data(),
                         box, setup_.dipole_cutoff, p.dipole_bx.data(), p.dipole_by.data(),
                         p.dipole_fx.data(), p.dipole_fy.data());
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  kernels::parallel_for(n, [&](std::size_t i) {
     p.fx[i] += p.dipole_fx[i];
     p.fy[i] += p.dipole_fy[i];
-  }
+  });
 }
 
 void FieldPhysics::update_paths(ParticleStore& p, const ContactStore& contacts,
@@ -106,8 +105,7 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
   for (auto* v : {&gap_, &tangential_, &radius_, &capacitance_, &leak_, &delta_v_}) v->resize(n);
   nearest_.resize(n);
   // Each body's sphere nearest the drum surface: its gap, radius and tangential coordinate.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  kernels::parallel_for(n, [&](std::size_t i) {
     double best = inf;
     std::uint32_t near = p.first_sphere[i];
     for (std::uint32_t s = p.first_sphere[i]; s < p.first_sphere[i] + p.sphere_count[i]; ++s) {
@@ -122,7 +120,7 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
     nearest_[i] = near;
     radius_[i] = p.radius[near];
     tangential_[i] = p.sx[near];
-  }
+  });
   // Screening (which particles face the drum) changes on the time scale of the paths.
   if (step % static_cast<std::uint64_t>(e.path_interval) == 0 || p.drum_exposed.size() != n) {
     const double bin = 0.5 * *std::min_element(radius_.begin(), radius_.end());
@@ -139,9 +137,8 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
   kernels::update_charges(n, p.path_resistance.data(), capacitance_.data(), leak_.data(),
                           drum_voltage(t), dt, p.charge.data(), delta_v_.data());
   // Force towards the drum: bulk form on touching particles, sphere-plane form within range.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (capacitance_[i] == 0.0 || delta_v_[i] == 0.0) continue;
+  kernels::parallel_for(n, [&](std::size_t i) {
+    if (capacitance_[i] == 0.0 || delta_v_[i] == 0.0) return;
     const double f = drum_attraction(e, sphere_plane_, radius_[i], gap_[i], delta_v_[i]);
     const std::uint32_t s = nearest_[i];
     const double ux = setup_.drum_cx - p.sx[s], uy = setup_.drum_cy - p.sy[s];
@@ -150,7 +147,7 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
     p.fx[i] += fx;
     p.fy[i] += fy;
     p.torque[i] += (p.sx[s] - p.x[i]) * fy - (p.sy[s] - p.y[i]) * fx;  // applied at the sphere
-  }
+  });
 }
 
 }  // namespace tonerdem

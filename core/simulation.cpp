@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "kernels/contact_forces.hpp"
 #include "kernels/integrators.hpp"
+#include "kernels/parallel.hpp"
 #include "kernels/reduce.hpp"
 
 namespace tonerdem {
@@ -83,14 +84,11 @@ bool Simulation::needs_rebuild() const {
   const double half = 0.5 * (setup_.skin - setup_.laws.max_reach());
   const double limit = half * half;
   const std::size_t n = p_.sphere_total();
-  bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
+  return kernels::parallel_any(n, [&](std::size_t i) {
     const double dx = setup_.box.dx(p_.sx[i] - x_at_build_[i]);
     const double dy = setup_.box.dy(p_.sy[i] - y_at_build_[i]);
-    moved = moved || dx * dx + dy * dy > limit;
-  }
-  return moved;
+    return dx * dx + dy * dy > limit;
+  });
 }
 
 void Simulation::remove_outflow() {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels {
 
 namespace {
@@ -24,18 +26,13 @@ struct TouchingBlock {
 /// vectorise: the divider's latency no longer stalls each pair), then the contact law. The
 /// arithmetic of each pair is that of one pass; only the order of evaluation differs.
 /// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one).
+/// Blocks [first, end) of the list; the arguments by value, so that the loops keep them in
+/// registers across the stores (a one-byte store may alias anything reached through a pointer).
 template <class LawOf>
-void pair_loop(const SphereView& shared_s, const PeriodicBox& shared_box, LawOf shared_law_of,
-               double dt, const PairState& shared_st) {
-  const std::size_t n = shared_st.n, n_blocks = (n + pair_block - 1) / pair_block;
-#pragma omp parallel for schedule(static)
-  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
-    // Copies private to the thread: the compiler may keep them in registers across the stores
-    // (the shared originals are reached through a pointer that every store might alias).
-    const SphereView s = shared_s;
-    const PeriodicBox box = shared_box;
-    const PairState st = shared_st;
-    const LawOf law_of = shared_law_of;
+void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairState st,
+                 std::size_t first, std::size_t end) {
+  const std::size_t n = st.n;
+  for (std::size_t blk = first; blk < end; ++blk) {
     TouchingBlock t;
     const std::size_t k0 = blk * pair_block, k1 = k0 + pair_block < n ? k0 + pair_block : n;
     for (std::size_t k = k0; k < k1; ++k) {
@@ -73,6 +70,14 @@ void pair_loop(const SphereView& shared_s, const PeriodicBox& shared_box, LawOf 
                       -l_b * f.f_s};
     }
   }
+}
+
+template <class LawOf>
+void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
+               const PairState& st) {
+  parallel_chunks((st.n + pair_block - 1) / pair_block, [&](std::size_t first, std::size_t end) {
+    pair_blocks(s, box, law_of, dt, st, first, end);
+  });
 }
 
 }  // namespace
@@ -122,10 +127,11 @@ ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
   return e;
 }
 
-void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
-                        const std::uint32_t* entries, const PairState& st, SphereForces f) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n_spheres; ++i) {
+namespace {
+
+void gather_range(const std::uint32_t* offsets, const std::uint32_t* entries, PairState st,
+                  SphereForces f, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
     for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
       const std::uint32_t k = entries[e] >> 1;
@@ -147,13 +153,26 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
   }
 }
 
-void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n_spheres; ++i) {
+void zero_range(SphereForces f, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     f.fx[i] = 0.0;
     f.fy[i] = 0.0;
     f.torque[i] = 0.0;
   }
+}
+
+}  // namespace
+
+void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
+                        const std::uint32_t* entries, const PairState& st, SphereForces f) {
+  parallel_chunks(n_spheres, [&](std::size_t begin, std::size_t end) {
+    gather_range(offsets, entries, st, f, begin, end);
+  });
+}
+
+void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
+  parallel_chunks(n_spheres,
+                  [&](std::size_t begin, std::size_t end) { zero_range(f, begin, end); });
   for (std::size_t k = 0; k < st.n; ++k) {
     if (!st.touching[k]) continue;
     const PairResult& r = st.result[k];
@@ -201,40 +220,33 @@ void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law,
 
 }  // namespace
 
-void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
-                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
-                         double dt, BoundaryState st, SphereForces f) {
+namespace {
+
+void boundary_range(SphereView s, const PlaneWall* walls, int n_walls, const Roller* rollers,
+                    int n_rollers, ContactLawTable laws, double dt, BoundaryState st,
+                    SphereForces f, std::size_t begin, std::size_t end) {
   const std::size_t n = s.n;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, tq = 0.0, max_xi = 0.0;
     for (int w = 0; w < n_walls + n_rollers; ++w) {
       const std::size_t h = static_cast<std::size_t>(w) * n + i;
-      double xi, nx, ny, ux, uy, r, r_star;
+      const bool is_wall = w < n_walls;
+      // The overlap first; the divisions of the normal and the reduced radius only within reach.
+      double xi, r, dx = 0.0, dy = 0.0, surface = 0.0;
       std::uint8_t material;
-      if (w < n_walls) {
+      if (is_wall) {
         const PlaneWall& pw = walls[w];
         r = (s.x[i] - pw.px) * pw.nx + (s.y[i] - pw.py) * pw.ny;  // centre to plane
         xi = s.radius[i] - r;
-        r_star = s.radius[i];  // R_b -> infinity
-        nx = -pw.nx;
-        ny = -pw.ny;
-        ux = pw.ux;
-        uy = pw.uy;
         material = pw.material;
       } else {
         const Roller& rl = rollers[w - n_walls];
-        const double dx = s.x[i] - rl.cx, dy = s.y[i] - rl.cy;
-        const double d = std::sqrt(dx * dx + dy * dy);
-        const double surface =
+        dx = s.x[i] - rl.cx;
+        dy = s.y[i] - rl.cy;
+        r = std::sqrt(dx * dx + dy * dy);
+        surface =
             rl.profile_n == 0 ? rl.radius : rl.radius + profile_offset(rl, std::atan2(dy, dx));
-        xi = s.radius[i] + surface - d;
-        r = d;
-        r_star = s.radius[i] * surface / (s.radius[i] + surface);
-        nx = -dx / d;
-        ny = -dy / d;
-        ux = rl.omega * surface * ny;  // omega z x (surface * (-n))
-        uy = -rl.omega * surface * nx;
+        xi = s.radius[i] + surface - r;
         material = rl.material;
       }
       const ContactLaw& law = laws(s.material[i], material);
@@ -242,6 +254,22 @@ void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_wall
         st.eta[h] = 0.0;
         st.touching[h] = 0;
         continue;
+      }
+      double nx, ny, ux, uy, r_star;
+      if (is_wall) {
+        const PlaneWall& pw = walls[w];
+        r_star = s.radius[i];  // R_b -> infinity
+        nx = -pw.nx;
+        ny = -pw.ny;
+        ux = pw.ux;
+        uy = pw.uy;
+      } else {
+        const Roller& rl = rollers[w - n_walls];
+        r_star = s.radius[i] * surface / (s.radius[i] + surface);
+        nx = -dx / r;
+        ny = -dy / r;
+        ux = rl.omega * surface * ny;  // omega z x (surface * (-n))
+        uy = -rl.omega * surface * nx;
       }
       st.touching[h] = 1;
       max_xi = xi > max_xi ? xi : max_xi;
@@ -252,6 +280,16 @@ void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_wall
     f.torque[i] += tq;
     st.overlap[i] = max_xi;
   }
+}
+
+}  // namespace
+
+void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
+                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
+                         double dt, BoundaryState st, SphereForces f) {
+  parallel_chunks(s.n, [&](std::size_t begin, std::size_t end) {
+    boundary_range(s, walls, n_walls, rollers, n_rollers, laws, dt, st, f, begin, end);
+  });
 }
 
 }  // namespace tonerdem::kernels

@@ -2,12 +2,18 @@
 
 #include <cmath>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels {
 
-void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box) {
+namespace {
+
+// Each kernel over [begin, end); its arguments are by value, so the loop keeps them in registers.
+
+void verlet_kick_drift_range(BodyView b, double dt, PeriodicBox box, std::size_t begin,
+                             std::size_t end) {
   const double h2 = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     b.vx[i] += h2 * b.fx[i] * b.inv_mass[i];
     b.vy[i] += h2 * b.fy[i] * b.inv_mass[i];
     b.omega[i] += h2 * b.torque[i] * b.inv_inertia[i];
@@ -17,20 +23,19 @@ void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box) {
   }
 }
 
-void verlet_kick(BodyView b, double dt) {
+void verlet_kick_range(BodyView b, double dt, std::size_t begin, std::size_t end) {
   const double h2 = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     b.vx[i] += h2 * b.fx[i] * b.inv_mass[i];
     b.vy[i] += h2 * b.fy[i] * b.inv_mass[i];
     b.omega[i] += h2 * b.torque[i] * b.inv_inertia[i];
   }
 }
 
-void newmark_advance(BodyView b, double dt, const PeriodicBox& box) {
+void newmark_advance_range(BodyView b, double dt, PeriodicBox box, std::size_t begin,
+                           std::size_t end) {
   const double hh = 0.5 * dt * dt;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const double ax = b.fx[i] * b.inv_mass[i], ay = b.fy[i] * b.inv_mass[i];
     const double alpha = b.torque[i] * b.inv_inertia[i];
     b.x[i] = PeriodicBox::wrap(b.x[i] + dt * b.vx[i] + hh * ax, box.origin_x, box.period_x);
@@ -42,9 +47,8 @@ void newmark_advance(BodyView b, double dt, const PeriodicBox& box) {
   }
 }
 
-void sync_spheres(const BodyView& b, SphereKinematics s) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+void sync_spheres_range(BodyView b, SphereKinematics s, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t f0 = b.first_sphere[i];
     if (b.sphere_count[i] == 1 && s.offset_x[f0] == 0.0 && s.offset_y[f0] == 0.0) {
       s.x[f0] = b.x[i];  // single sphere at the centre of mass: no trigonometry
@@ -70,9 +74,8 @@ void sync_spheres(const BodyView& b, SphereKinematics s) {
   }
 }
 
-void sync_point_spheres(const BodyView& b, SphereKinematics s) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+void sync_point_spheres_range(BodyView b, SphereKinematics s, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     s.x[i] = b.x[i];
     s.y[i] = b.y[i];
     s.vx[i] = b.vx[i];
@@ -81,19 +84,18 @@ void sync_point_spheres(const BodyView& b, SphereKinematics s) {
   }
 }
 
-void reduce_point_loads(BodyView b, const SphereForces& f, double gx, double gy) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+void reduce_point_loads_range(BodyView b, SphereForces f, double gx, double gy, std::size_t begin,
+                              std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     b.fx[i] = b.mass[i] * gx + f.fx[i];
     b.fy[i] = b.mass[i] * gy + f.fy[i];
     b.torque[i] = 0.0 + f.torque[i];  // as reduce_body_loads: 0 + t, a -0 sum becomes +0
   }
 }
 
-void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
-                       double gy) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < b.n; ++i) {
+void reduce_body_loads_range(BodyView b, SphereKinematics s, SphereForces f, double gx, double gy,
+                             std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t f0 = b.first_sphere[i];
     if (b.sphere_count[i] == 1 && s.offset_x[f0] == 0.0 && s.offset_y[f0] == 0.0) {
       b.fx[i] = b.mass[i] * gx + f.fx[f0];
@@ -113,6 +115,48 @@ void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces
     b.fy[i] = fy;
     b.torque[i] = tq;
   }
+}
+
+}  // namespace
+
+void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box) {
+  parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+    verlet_kick_drift_range(b, dt, box, begin, end);
+  });
+}
+
+void verlet_kick(BodyView b, double dt) {
+  parallel_chunks(
+      b.n, [&](std::size_t begin, std::size_t end) { verlet_kick_range(b, dt, begin, end); });
+}
+
+void newmark_advance(BodyView b, double dt, const PeriodicBox& box) {
+  parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+    newmark_advance_range(b, dt, box, begin, end);
+  });
+}
+
+void sync_spheres(const BodyView& b, SphereKinematics s) {
+  parallel_chunks(
+      b.n, [&](std::size_t begin, std::size_t end) { sync_spheres_range(b, s, begin, end); });
+}
+
+void sync_point_spheres(const BodyView& b, SphereKinematics s) {
+  parallel_chunks(
+      b.n, [&](std::size_t begin, std::size_t end) { sync_point_spheres_range(b, s, begin, end); });
+}
+
+void reduce_point_loads(BodyView b, const SphereForces& f, double gx, double gy) {
+  parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+    reduce_point_loads_range(b, f, gx, gy, begin, end);
+  });
+}
+
+void reduce_body_loads(BodyView b, const SphereKinematics& s, const SphereForces& f, double gx,
+                       double gy) {
+  parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+    reduce_body_loads_range(b, s, f, gx, gy, begin, end);
+  });
 }
 
 }  // namespace tonerdem::kernels

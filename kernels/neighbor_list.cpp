@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels {
 namespace {
 
@@ -117,20 +119,18 @@ void find_pairs(const SphereView& s, const PeriodicBox& box, double skin, Neighb
       }
   };
   w.counts.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  parallel_for(n, [&](std::size_t a) {
     std::uint32_t c = 0;
     visit(static_cast<std::uint32_t>(a), [&](std::uint32_t) { ++c; });
     w.counts[a + 1] = c;
-  }
+  });
   for (std::size_t a = 0; a < n; ++a) w.counts[a + 1] += w.counts[a];
   out.resize(w.counts[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  parallel_for(n, [&](std::size_t a) {
     std::uint32_t k = w.counts[a];
     const auto ua = static_cast<std::uint32_t>(a);
     visit(ua, [&](std::uint32_t b) { out[k++] = {ua, b, pair_key(s.id[ua], s.id[b])}; });
-  }
+  });
   sort_by_key(out);
 }
 

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels {
 
 /// sum_{i<n} term(i) with a thread-count-independent summation order.
@@ -12,13 +14,12 @@ double deterministic_sum(std::size_t n, Term term) {
   constexpr std::size_t block = 4096;
   const std::size_t n_blocks = (n + block - 1) / block;
   std::vector<double> partial(n_blocks, 0.0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n_blocks; ++k) {
+  parallel_for(n_blocks, [&](std::size_t k) {
     double acc = 0.0;
     const std::size_t end = (k + 1) * block < n ? (k + 1) * block : n;
     for (std::size_t i = k * block; i < end; ++i) acc += term(i);
     partial[k] = acc;
-  }
+  });
   double total = 0.0;
   for (double p : partial) total += p;
   return total;

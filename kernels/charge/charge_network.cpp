@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels {
 namespace {
 
@@ -91,13 +93,11 @@ void least_resistance_to_ground(std::size_t n, const std::uint32_t* stable_id,
 void update_charges(std::size_t n, const double* r_path, const double* capacitance,
                     const double* r_leak, double v_drum, double dt, double* charge,
                     double* delta_v) {
-  // ~10 ns per node: below a few thousand nodes a fork/join costs more than it saves.
-#pragma omp parallel for schedule(static) if (n >= 4096)
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto update = [&](std::size_t i) {
     const double c = capacitance[i];
     if (!(c > 0.0)) {  // not coupled to the drum: the charge is kept, no voltage to the drum
       delta_v[i] = 0.0;
-      continue;
+      return;
     }
     const double g_path = 1.0 / r_path[i], g_leak = 1.0 / r_leak[i];
     const double g = g_path + g_leak;  // 1/tau = g/C
@@ -108,7 +108,12 @@ void update_charges(std::size_t n, const double* r_path, const double* capacitan
       charge[i] = q;
     }
     delta_v[i] = -q / c;
-  }
+  };
+  // ~10 ns per node: below a few thousand nodes a fork/join costs more than it saves.
+  if (n < 4096)
+    for (std::size_t i = 0; i < n; ++i) update(i);
+  else
+    parallel_for(n, update);
 }
 
 void mark_exposed(std::size_t n, const double* x, const double* gap, const double* radius,

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "kernels/parallel.hpp"
+
 namespace tonerdem::kernels::magnetic {
 namespace {
 
@@ -69,8 +71,7 @@ void dipole_sums_direct(std::size_t n, const double* x, const double* y, const d
                         const double* my, const PeriodicBox& box, double* out_bx, double* out_by,
                         double* out_fx, double* out_fy) {
   const bool force = out_fx != nullptr && out_fy != nullptr;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     const Vec2 mi{mx[i], my[i]};
     Vec2 b, f;
     for (std::size_t j = 0; j < n; ++j) {
@@ -86,7 +87,7 @@ void dipole_sums_direct(std::size_t n, const double* x, const double* y, const d
       out_fx[i] = f.x;
       out_fy[i] = f.y;
     }
-  }
+  });
 }
 
 void DipoleCellSum::bin(std::size_t n, const std::uint32_t* id, const double* x, const double* y,
@@ -147,8 +148,7 @@ void DipoleCellSum::compute(std::size_t n, const std::uint32_t* id, const double
   const double rc2 = r_c * r_c;
   const Axis ax{0.0, 1.0, nx_, periodic_x_}, ay{0.0, 1.0, ny_, periodic_y_};
 
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
+  parallel_for(n, [&](std::size_t k) {
     const std::uint32_t i = order_[k];
     const int cx = static_cast<int>(cell_of_[i] % nx_), cy = static_cast<int>(cell_of_[i] / nx_);
     int cols[3], rows[3];
@@ -175,7 +175,7 @@ void DipoleCellSum::compute(std::size_t n, const std::uint32_t* id, const double
       out_fx[i] = f.x;
       out_fy[i] = f.y;
     }
-  }
+  });
 }
 
 SelfConsistencyResult self_consistent_moments(std::size_t n, const std::uint32_t* id,

@@ -1,0 +1,60 @@
+#pragma once
+// Static data-parallel loops over [0, n). With one OpenMP thread, or inside a parallel region
+// already, a loop runs inline on the calling thread and opens no region: libgomp allocates and
+// frees a team for every region of one thread (it keeps only teams of several threads), which cost
+// a one-thread line print ~10% in malloc, libgomp and futex calls (docs/PERFORMANCE.md §5).
+#include <omp.h>
+
+#include <cstddef>
+
+namespace tonerdem::kernels {
+
+/// Whether a loop runs on the calling thread alone.
+inline bool runs_inline() { return omp_in_parallel() || omp_get_max_threads() == 1; }
+
+/// body(i) for every i in [0, n), inline or split statically over the OpenMP threads. Each
+/// iteration writes only its own outputs, so the results do not depend on the number of threads.
+template <class Body>
+void parallel_for(std::size_t n, const Body& body) {
+  if (runs_inline()) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) body(i);
+}
+
+/// body(begin, end) for each thread's share of [0, n) under schedule(static) (the same split as
+/// every other static loop, so a thread meets the data it wrote before), or body(0, n) inline. For
+/// hot loops: a body that passes its captures by value to a function over the range lets the loop
+/// keep them in registers, where captures by reference are reloaded after every store.
+template <class Body>
+void parallel_chunks(std::size_t n, const Body& body) {
+  if (runs_inline()) {
+    body(std::size_t{0}, n);
+    return;
+  }
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t share = n / threads, extra = n % threads;
+    const std::size_t begin = t * share + (t < extra ? t : extra);
+    body(begin, begin + share + (t < extra ? 1 : 0));
+  }
+}
+
+/// Whether pred(i) holds for some i in [0, n); every i is evaluated.
+template <class Pred>
+bool parallel_any(std::size_t n, const Pred& pred) {
+  bool any = false;
+  if (runs_inline()) {
+    for (std::size_t i = 0; i < n; ++i) any = pred(i) || any;
+    return any;
+  }
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::size_t i = 0; i < n; ++i) any = pred(i) || any;
+  return any;
+}
+
+}  // namespace tonerdem::kernels
