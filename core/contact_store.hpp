@@ -68,6 +68,7 @@ class ContactStore {
   std::vector<double> eta_;
   std::vector<kernels::PairResult> result_;
   std::vector<std::uint8_t> touching_;
+  std::vector<std::uint32_t> within_, within_count_;  ///< the pair loop's touching pairs per block
   std::vector<std::uint32_t> offsets_, entries_;
   std::vector<double> boundary_eta_, boundary_overlap_;
   std::vector<std::uint8_t> boundary_touching_;

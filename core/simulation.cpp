@@ -121,6 +121,7 @@ void Simulation::compute_loads(double t_loads, double history_dt) {
   const kernels::SphereView s = p_.spheres();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
+  if (!scatter_sums_) ps.within = ps.within_count = nullptr;  // only the scatter reads them
   kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
   const kernels::SphereForces f = p_.sphere_forces();
   if (scatter_sums_)

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,8 +12,7 @@ namespace tonerdem::kernels {
 
 namespace {
 
-/// Pairs per block of the pair loop: the block's geometry (~9 KB) stays in L1.
-constexpr std::size_t pair_block = 256;
+// pair_block (contact_forces.hpp): a block's geometry (~9 KB) stays in L1.
 
 /// The touching pairs of one block: their index and geometry, filled by the distance pass.
 struct TouchingBlock {
@@ -48,6 +48,10 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
       t.dy[t.n] = dy;
       t.r[t.n] = r2;
       t.n += within;
+    }
+    if (st.within != nullptr) {
+      std::copy(t.k, t.k + t.n, st.within + k0);
+      st.within_count[blk] = t.n;
     }
     for (std::uint32_t j = 0; j < t.n; ++j) {
       t.r[j] = std::sqrt(t.r[j]);
@@ -173,17 +177,19 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
 void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
   parallel_chunks(n_spheres,
                   [&](std::size_t begin, std::size_t end) { zero_range(f, begin, end); });
-  for (std::size_t k = 0; k < st.n; ++k) {
-    if (!st.touching[k]) continue;
-    const PairResult& r = st.result[k];
-    const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
-    f.fx[a] += r.fx;
-    f.fy[a] += r.fy;
-    f.torque[a] += r.torque_a;
-    f.fx[b] -= r.fx;
-    f.fy[b] -= r.fy;
-    f.torque[b] += r.torque_b;
-  }
+  const std::size_t n_blocks = (st.n + pair_block - 1) / pair_block;
+  for (std::size_t blk = 0; blk < n_blocks; ++blk)
+    for (std::uint32_t j = 0; j < st.within_count[blk]; ++j) {
+      const std::uint32_t k = st.within[blk * pair_block + j];
+      const PairResult& r = st.result[k];
+      const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
+      f.fx[a] += r.fx;
+      f.fy[a] += r.fy;
+      f.torque[a] += r.torque_a;
+      f.fx[b] -= r.fx;
+      f.fy[b] -= r.fy;
+      f.torque[b] += r.torque_b;
+    }
 }
 
 bool scatter_is_cheaper(std::size_t touching, std::size_t listed) {

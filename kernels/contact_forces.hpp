@@ -28,6 +28,9 @@ struct PairResult {
   double torque_a = 0.0, torque_b = 0.0;  ///< [N m]
 };
 
+/// Pairs per block of the pair loop (compute_pair_forces).
+inline constexpr std::size_t pair_block = 256;
+
 /// Per-pair state and results, parallel to the pair list.
 struct PairState {
   std::size_t n = 0;
@@ -35,6 +38,11 @@ struct PairState {
   double* __restrict eta = nullptr;  ///< tangential spring (history) [m]
   std::uint8_t* __restrict touching = nullptr;
   PairResult* __restrict result = nullptr;
+  /// Optional (both or neither): the indices of the touching pairs of block b, in increasing
+  /// order, at within[b * pair_block + j] for j < within_count[b]. Written by the pair loop, read
+  /// by scatter_pair_forces.
+  std::uint32_t* __restrict within = nullptr;
+  std::uint32_t* __restrict within_count = nullptr;
 };
 
 /// The material all spheres share, or none when they mix (or there are no spheres).
@@ -65,12 +73,13 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
 
 /// The same sums bit for bit, as one serial pass over the touching pairs in key order after zeroing
 /// f: in the key-sorted list the pairs of sphere i come in increasing partner ID too (those with a
-/// lower ID have keys (j, i) < (i, k)). Cheaper than the gather when few listed pairs touch.
+/// lower ID have keys (j, i) < (i, k)). It visits only the pairs the pair loop found within reach
+/// (state.within, required), so it is cheaper than the gather when few listed pairs touch.
 void scatter_pair_forces(std::size_t n_spheres, const PairState& state, SphereForces f);
 
-/// Whether the scatter beats the gather for a list with `touching` of `listed` pairs touching: when
-/// few touch and the loop runs on one thread (the scatter is serial; with two threads the parallel
-/// gather wins on hex2d sparse, docs/PERFORMANCE.md §1).
+/// Whether the scatter beats the gather for a list with `touching` of `listed` pairs touching:
+/// when fewer than a quarter touch and the loop runs on one thread. The scatter is serial; on two
+/// threads it reads results the other core wrote, and the parallel gather wins (PERFORMANCE.md §1).
 bool scatter_is_cheaper(std::size_t touching, std::size_t listed);
 
 /// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
