@@ -21,13 +21,13 @@ struct TouchingBlock {
   double dx[pair_block], dy[pair_block], r[pair_block], inv_r[pair_block];
 };
 
-/// The pair loop over blocks in three passes: distances (resets the pairs out of reach and
-/// compacts those within it), r and 1/r of the compacted pairs (independent iterations, which
-/// vectorise: the divider's latency no longer stalls each pair), then the contact law. The
+/// Blocks [first, end) of the pair list, each in three passes: distances (resets the pairs out of
+/// reach and compacts those within it), r and 1/r of the compacted pairs (independent iterations,
+/// which vectorise: the divider's latency no longer stalls each pair), then the contact law. The
 /// arithmetic of each pair is that of one pass; only the order of evaluation differs.
-/// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one).
-/// Blocks [first, end) of the list; the arguments by value, so that the loops keep them in
-/// registers across the stores (a one-byte store may alias anything reached through a pointer).
+/// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one). The
+/// arguments are by value, so that the loops keep them in registers across the stores (a one-byte
+/// store may alias anything reached through a pointer).
 template <class LawOf>
 void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairState st,
                  std::size_t first, std::size_t end) {
@@ -76,6 +76,7 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
   }
 }
 
+/// The blocks split statically over the threads.
 template <class LawOf>
 void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
                const PairState& st) {
@@ -223,10 +224,6 @@ void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law,
   fy -= f.f_n * ny + f.f_s * nx;
   tq -= lever * f.f_s;
 }
-
-}  // namespace
-
-namespace {
 
 void boundary_range(SphereView s, const PlaneWall* walls, int n_walls, const Roller* rollers,
                     int n_rollers, ContactLawTable laws, double dt, BoundaryState st,
