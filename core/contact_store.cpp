@@ -58,7 +58,7 @@ void ContactStore::remap_spheres(const std::vector<std::uint32_t>& old_of_new) {
 kernels::PairState ContactStore::pair_state() {
   // Scratch of the step, sized here whatever built or restored the list.
   within_.resize(pairs_.size());
-  within_count_.resize((pairs_.size() + kernels::pair_block - 1) / kernels::pair_block);
+  within_count_.resize(kernels::pair_block_count(pairs_.size()));
   kernels::PairState st{pairs_.size(), pairs_.data(), eta_.data(), touching_.data(),
                         result_.data()};
   st.within = within_.data();

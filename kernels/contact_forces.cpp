@@ -80,7 +80,7 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
 template <class LawOf>
 void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
                const PairState& st) {
-  parallel_chunks((st.n + pair_block - 1) / pair_block, [&](std::size_t first, std::size_t end) {
+  parallel_chunks(pair_block_count(st.n), [&](std::size_t first, std::size_t end) {
     pair_blocks(s, box, law_of, dt, st, first, end);
   });
 }
@@ -178,8 +178,7 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
 void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
   parallel_chunks(n_spheres,
                   [&](std::size_t begin, std::size_t end) { zero_range(f, begin, end); });
-  const std::size_t n_blocks = (st.n + pair_block - 1) / pair_block;
-  for (std::size_t blk = 0; blk < n_blocks; ++blk)
+  for (std::size_t blk = 0; blk < pair_block_count(st.n); ++blk)
     for (std::uint32_t j = 0; j < st.within_count[blk]; ++j) {
       const std::uint32_t k = st.within[blk * pair_block + j];
       const PairResult& r = st.result[k];

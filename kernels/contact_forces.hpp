@@ -28,8 +28,9 @@ struct PairResult {
   double torque_a = 0.0, torque_b = 0.0;  ///< [N m]
 };
 
-/// Pairs per block of the pair loop (compute_pair_forces).
+/// Pairs per block of the pair loop (compute_pair_forces), and the blocks of a list of n pairs.
 inline constexpr std::size_t pair_block = 256;
+constexpr std::size_t pair_block_count(std::size_t n) { return (n + pair_block - 1) / pair_block; }
 
 /// Per-pair state and results, parallel to the pair list.
 struct PairState {
