@@ -69,10 +69,12 @@ class FieldMap {
 
  private:
   /// Per node: value and derivatives in index units (h dF/dx, h dF/dy, hx hy d2F/dxdy), for
-  /// component 0 (Bx) and 1 (By): 64 bytes, all a query needs from the node.
-  struct Node {
+  /// component 0 (Bx) and 1 (By): 64 bytes, all a query needs from the node, aligned to one cache
+  /// line (a query reads two pairs of adjacent nodes: two lines each instead of three).
+  struct alignas(64) Node {
     double f[2], fs[2], ft[2], fst[2];
   };
+  static_assert(sizeof(Node) == 64);
   FieldMapGrid grid_;
   double inv_hx_ = 0.0, inv_hy_ = 0.0;
   std::vector<Node> nodes_;
