@@ -53,9 +53,26 @@ LinePrint start_print(const PrintOptions& o) {
   return print;
 }
 
+/// Below this many bodies per thread a step's loops are too short to share: the threads spend
+/// the step forking and waiting (hex2d on 2 threads: 0.4-0.8x at 150-300 bodies, ~1x at 600;
+/// docs/PERFORMANCE.md §5).
+constexpr std::size_t kBodiesPerThread = 500;
+
+void warn_if_too_few_to_share(const LinePrint& print, int threads) {
+  const std::size_t bodies = print.simulation().particles().body_count();
+  if (threads < 2 || bodies >= kBodiesPerThread * static_cast<std::size_t>(threads)) return;
+  std::fprintf(stderr,
+               "tonerdem: warning: --threads %d on a print of %zu particles: its loops are too "
+               "short to share, and it will likely run slower than on one thread (the quick "
+               "print: 126 s on 2 threads, 49 s on 1); `tonerdem ensemble --workers` runs whole "
+               "prints side by side instead\n",
+               threads, bodies);
+}
+
 void run_print(const PrintOptions& o) {
   omp_set_num_threads(o.threads);
   LinePrint print = start_print(o);
+  warn_if_too_few_to_share(print, o.threads);
   const Config& c = print.config();
   const PrintPlan& plan = print.plan();
   const std::uint64_t member = print.member();

@@ -43,6 +43,7 @@ TEST_CASE("a print killed or stopped and restarted ends in the uninterrupted sta
   REQUIRE(whole.status == 0);
   const std::string reference = digest_of(whole.output);
   REQUIRE(reference.size() == 16);
+  CHECK(whole.output.find("too short to share") == std::string::npos);  // one thread: no warning
   const std::string ckpt = d.file("print.ckpt.h5");
   const std::vector<std::string> run{"--config",     cfg,  "--member",           "2",
                                      "--checkpoint", ckpt, "--checkpoint-steps", "20000"};
@@ -79,6 +80,8 @@ TEST_CASE("a print killed or stopped and restarted ends in the uninterrupted sta
     INFO(restarted.output);
     REQUIRE(restarted.status == 0);
     CHECK(digest_of(restarted.output) == reference);
+    // A few dozen particles on two threads: the print says it will likely be slower.
+    CHECK(restarted.output.find("too short to share") != std::string::npos);
   }
 }
 
