@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -21,12 +22,23 @@ double node_derivative(const Sample& f, std::size_t k, std::size_t n) {
   return (2.0 * f(e) + 3.0 * f(e - 1) - 6.0 * f(e - 2) + f(e - 3)) / 6.0;  // k == n - 2
 }
 
+/// Two doubles in one SSE2 register (a GCC/Clang vector extension): the components (Bx, By) of
+/// a node, or one weight in both lanes. Each lane does the scalar arithmetic, in its order.
+using Pair = double __attribute__((vector_size(16)));
+
+Pair load_pair(const double (&v)[2]) {
+  Pair p;
+  std::memcpy(&p, v, sizeof p);
+  return p;
+}
+
 /// The cubic Hermite basis at s in [0, 1] and its derivative: value weights v0 (node values of
-/// the cell's left and right node), v1 (node slopes), and d0, d1 their s-derivatives.
+/// the cell's left and right node), v1 (node slopes), and d0, d1 their s-derivatives; each in
+/// both lanes of a Pair, to weight both components.
 struct Hermite {
-  double v0[2], v1[2], d0[2], d1[2];
-  explicit Hermite(double s) {
-    const double s2 = s * s, s3 = s2 * s;
+  Pair v0[2], v1[2], d0[2], d1[2];
+  explicit Hermite(double x) {
+    const Pair s = {x, x}, s2 = s * s, s3 = s2 * s;
     v0[0] = 2.0 * s3 - 3.0 * s2 + 1.0;
     v0[1] = 3.0 * s2 - 2.0 * s3;
     v1[0] = s3 - 2.0 * s2 + s;
@@ -94,23 +106,23 @@ FieldSample FieldMap::sample(double x, double y) const {
   const std::size_t i = std::min(static_cast<std::size_t>(uc), grid_.nx - 2);
   const std::size_t j = std::min(static_cast<std::size_t>(vc), grid_.ny - 2);
   const Hermite hs(uc - static_cast<double>(i)), ht(vc - static_cast<double>(j));
-  double f[2] = {0.0, 0.0}, fs[2] = {0.0, 0.0}, ft[2] = {0.0, 0.0};
+  Pair f = {0.0, 0.0}, fs = {0.0, 0.0}, ft = {0.0, 0.0};  // lanes Bx, By
   for (int b = 0; b < 2; ++b) {
     for (int a = 0; a < 2; ++a) {
       const Node& n =
           nodes_[(j + static_cast<std::size_t>(b)) * grid_.nx + i + static_cast<std::size_t>(a)];
+      const Pair nf = load_pair(n.f), nfs = load_pair(n.fs), nft = load_pair(n.ft),
+                 nfst = load_pair(n.fst);
       // Weights of the node's f, fs, ft, fst in the value, its s- and its t-derivative.
-      const double w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
-                           hs.v1[a] * ht.v1[b]};
-      const double ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
-                            hs.d1[a] * ht.v1[b]};
-      const double wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
-                            hs.v1[a] * ht.d1[b]};
-      for (int c = 0; c < 2; ++c) {
-        f[c] += w[0] * n.f[c] + w[1] * n.fs[c] + w[2] * n.ft[c] + w[3] * n.fst[c];
-        fs[c] += ws[0] * n.f[c] + ws[1] * n.fs[c] + ws[2] * n.ft[c] + ws[3] * n.fst[c];
-        ft[c] += wt[0] * n.f[c] + wt[1] * n.fs[c] + wt[2] * n.ft[c] + wt[3] * n.fst[c];
-      }
+      const Pair w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
+                         hs.v1[a] * ht.v1[b]};
+      const Pair ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
+                          hs.d1[a] * ht.v1[b]};
+      const Pair wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
+                          hs.v1[a] * ht.d1[b]};
+      f += w[0] * nf + w[1] * nfs + w[2] * nft + w[3] * nfst;
+      fs += ws[0] * nf + ws[1] * nfs + ws[2] * nft + ws[3] * nfst;
+      ft += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
     }
   }
   FieldSample out;

@@ -108,9 +108,4 @@ Vec2 magnetic_moment(const MagnetizationParams& p, Vec2 b, double volume) {
   return {k * b.x, k * b.y};
 }
 
-std::array<double, 2> magnet_force(Vec2 m, const FieldGradient& grad_b) {
-  const Vec2 f = dipole_force(m, grad_b);  // the same (m . grad) B as for the dipole fields
-  return {f.x, f.y};
-}
-
 }  // namespace tonerdem::kernels::magnetic

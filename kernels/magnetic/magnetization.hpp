@@ -59,7 +59,10 @@ Vec2 magnetic_moment(const MagnetizationParams& p, Vec2 b, double volume);
 
 /// Force [N] of the magnet on a moment m [A m^2] (eq. 5.16/5.19, with grad B constant over the
 /// particle, eq. 5.21): F_i = sum_j m_j dB_i/dx_j = (m . grad) B_i. Equals grad(m . B) at fixed m
-/// where curl B = 0 (outside the magnets, eq. 5.15).
-std::array<double, 2> magnet_force(Vec2 m, const FieldGradient& grad_b);
+/// where curl B = 0 (outside the magnets, eq. 5.15). Inline: called for every body every step.
+inline std::array<double, 2> magnet_force(Vec2 m, const FieldGradient& grad_b) {
+  const Vec2 f = dipole_force(m, grad_b);  // the same (m . grad) B as for the dipole fields
+  return {f.x, f.y};
+}
 
 }  // namespace tonerdem::kernels::magnetic
