@@ -171,16 +171,21 @@ void register_ensemble(CLI::App& app) {
   auto first = std::make_shared<std::size_t>(0);
   CLI::App* a =
       app.add_subcommand("analyze", "Coverage fits and edge sharpness of an ensemble file");
-  a->add_option("file", *file, "ensemble HDF5 file")->required();
+  a->add_option("file", *file, "ensemble HDF5 file (or a slice from member 0)")->required();
   a->add_flag("--json", *json, "print a JSON summary");
   a->add_option("--first", *first,
                 "analyse members 0..N-1 only (an ensemble of N: members do not depend on N)")
       ->check(CLI::Range(std::size_t{2}, std::numeric_limits<std::size_t>::max()));
   a->callback([file, json, first] {
     EnsembleFile f = read_ensemble_file(*file);
-    if (!f.slice.complete())
+    // Members do not depend on the ensemble size: a slice 0:B holds the ensemble of B.
+    if (f.slice.first != 0)
       throw InputError(*file + " holds " + f.slice.describe() +
-                       ": merge the slices first (tonerdem merge)");
+                       ": merge the slices first (tonerdem merge); a slice from member 0 is "
+                       "analysed as the ensemble of its members");
+    if (!f.slice.complete() && !*json)
+      std::printf("%s holds %s: the ensemble of its %zu members\n", file->c_str(),
+                  f.slice.describe().c_str(), f.slice.size());
     std::vector<LinePrintResult>& members = f.members;
     if (*first > members.size())
       throw InputError(*file + " holds " + std::to_string(members.size()) + " members, not " +
