@@ -63,9 +63,9 @@ void warn_if_too_few_to_share(const LinePrint& print, int threads) {
   if (threads < 2 || bodies >= kBodiesPerThread * static_cast<std::size_t>(threads)) return;
   std::fprintf(stderr,
                "tonerdem: warning: --threads %d on a print of %zu particles: its loops are too "
-               "short to share, and it will likely run slower than on one thread (the quick "
-               "print: 126 s on 2 threads, 49 s on 1); `tonerdem ensemble --workers` runs whole "
-               "prints side by side instead\n",
+               "short to share, and it will likely run slower than on one thread "
+               "(docs/PERFORMANCE.md §5); `tonerdem ensemble --workers` runs whole prints side "
+               "by side instead\n",
                threads, bodies);
 }
 
