@@ -30,6 +30,7 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   sync_spheres();
   rebuild();
   compute_loads(0.0, 0.0);  // a(0); no history increment for the initial evaluation
+  choose_pair_sums();       // from the first list's touching pairs (rebuild had none to count)
 }
 
 void Simulation::step() {
@@ -105,9 +106,7 @@ void Simulation::remove_outflow() {
 
 void Simulation::rebuild() {
   remove_outflow();
-  // Both ways of summing the pair loads add in the same order (bitwise equal). Decided from the
-  // list being replaced, once per rebuild.
-  scatter_sums_ = kernels::scatter_is_cheaper(contacts_.touching_pairs(), contacts_.pair_count());
+  choose_pair_sums();  // from the list being replaced, once per rebuild
   std::vector<kernels::SpherePair> pairs;
   kernels::find_pairs(p_.spheres(), setup_.box, setup_.skin, scratch_, pairs);
   contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());
@@ -115,6 +114,11 @@ void Simulation::rebuild() {
   y_at_build_ = p_.sy;
   material_ = kernels::shared_material(p_.spheres());
   ++rebuilds_;
+}
+
+void Simulation::choose_pair_sums() {
+  // Both ways of summing the pair loads add in the same order (bitwise equal).
+  scatter_sums_ = kernels::scatter_is_cheaper(contacts_.touching_pairs(), contacts_.pair_count());
 }
 
 void Simulation::compute_loads(double t_loads, double history_dt) {

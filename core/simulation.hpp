@@ -109,6 +109,8 @@ class Simulation {
   void after_insertion();
   bool needs_rebuild() const;
   void rebuild();
+  /// Sets scatter_sums_ from the touching pairs of the present list.
+  void choose_pair_sums();
   void remove_outflow();
   void compute_loads(double t_loads, double history_dt);
 

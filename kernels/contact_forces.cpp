@@ -1,7 +1,5 @@
 #include "kernels/contact_forces.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -175,26 +173,45 @@ void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
   });
 }
 
-void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
-  parallel_chunks(n_spheres,
-                  [&](std::size_t begin, std::size_t end) { zero_range(f, begin, end); });
+namespace {
+
+/// The scatter's additions to the spheres [begin, end) (all of them when Whole), in pair order.
+template <bool Whole>
+void scatter_range(PairState st, SphereForces f, std::size_t begin, std::size_t end) {
+  zero_range(f, begin, end);
+  const auto owns = [&](std::uint32_t i) { return Whole || (i >= begin && i < end); };
   for (std::size_t blk = 0; blk < pair_block_count(st.n); ++blk)
     for (std::uint32_t j = 0; j < st.within_count[blk]; ++j) {
       const std::uint32_t k = st.within[blk * pair_block + j];
-      const PairResult& r = st.result[k];
       const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
-      f.fx[a] += r.fx;
-      f.fy[a] += r.fy;
-      f.torque[a] += r.torque_a;
-      f.fx[b] -= r.fx;
-      f.fy[b] -= r.fy;
-      f.torque[b] += r.torque_b;
+      const PairResult& r = st.result[k];
+      if (owns(a)) {
+        f.fx[a] += r.fx;
+        f.fy[a] += r.fy;
+        f.torque[a] += r.torque_a;
+      }
+      if (owns(b)) {
+        f.fx[b] -= r.fx;
+        f.fy[b] -= r.fy;
+        f.torque[b] += r.torque_b;
+      }
     }
 }
 
-bool scatter_is_cheaper(std::size_t touching, std::size_t listed) {
-  return omp_get_max_threads() == 1 && 4 * touching < listed;
+}  // namespace
+
+void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
+  // Each thread owns a range of spheres and makes the additions to those only: the one-thread
+  // scatter's additions, split by sphere. Every thread reads all the index lists.
+  parallel_chunks(n_spheres, [&](std::size_t begin, std::size_t end) {
+    if (begin == 0 && end == n_spheres)
+      scatter_range<true>(st, f, begin, end);
+    else
+      scatter_range<false>(st, f, begin, end);
+  });
 }
+
+bool scatter_is_cheaper(std::size_t touching, std::size_t listed) { return 4 * touching < listed; }
 
 namespace {
 

@@ -72,15 +72,15 @@ ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
 void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
                         const std::uint32_t* entries, const PairState& state, SphereForces f);
 
-/// The same sums bit for bit, as one serial pass over the touching pairs in key order after zeroing
-/// f: in the key-sorted list the pairs of sphere i come in increasing partner ID too (those with a
-/// lower ID have keys (j, i) < (i, k)). It visits only the pairs the pair loop found within reach
-/// (state.within, required), so it is cheaper than the gather when few listed pairs touch.
+/// The same sums bit for bit, as a pass over the touching pairs in key order after zeroing f: in
+/// the key-sorted list the pairs of sphere i come in increasing partner ID too (those with a lower
+/// ID have keys (j, i) < (i, k)). It visits only the pairs the pair loop found within reach
+/// (state.within, required), so it is cheaper than the gather when few listed pairs touch. On
+/// several threads each thread passes over all those pairs and adds to its own range of spheres.
 void scatter_pair_forces(std::size_t n_spheres, const PairState& state, SphereForces f);
 
 /// Whether the scatter beats the gather for a list with `touching` of `listed` pairs touching:
-/// when fewer than a quarter touch and the loop runs on one thread. The scatter is serial; on two
-/// threads it reads results the other core wrote, and the parallel gather wins (PERFORMANCE.md §1).
+/// when fewer than a quarter touch (PERFORMANCE.md §1).
 bool scatter_is_cheaper(std::size_t touching, std::size_t listed);
 
 /// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
