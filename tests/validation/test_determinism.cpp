@@ -41,9 +41,10 @@ struct Variant {
   int threads = 1;
 };
 
-Trajectory run_hex2d(const Variant& v, std::uint64_t steps) {
+Trajectory run_hex2d(const Variant& v, std::uint64_t steps,
+                     Hex2dVariant kind = Hex2dVariant::dense) {
   omp_set_num_threads(v.threads);
-  Hex2dProblem h = build_hex2d(Hex2dVariant::dense, 400, 3);
+  Hex2dProblem h = build_hex2d(kind, 400, 3);
   h.setup.rebuild_every = v.rebuild_every;
   if (v.shuffled) shuffle_storage(h.particles);
   Simulation sim(std::move(h.particles), std::move(h.setup));
@@ -77,6 +78,17 @@ TEST_CASE("hex2d trajectories are bitwise identical across rebuilds, storage ord
   CHECK(run_hex2d({0, true, 1}, 3000) == reference);
   CHECK(run_hex2d({0, false, 2}, 3000) == reference);
   CHECK(run_hex2d({7, true, 2}, 3000) == reference);
+}
+
+TEST_CASE(
+    "sparse hex2d trajectories (loads summed by the scatter) are bitwise identical across "
+    "storage order and threads",
+    "[determinism]") {
+  const auto sparse = [](const Variant& v) { return run_hex2d(v, 3000, Hex2dVariant::sparse); };
+  const Trajectory reference = sparse({});
+  CHECK(sparse({0, false, 2}) == reference);
+  CHECK(sparse({0, true, 2}) == reference);
+  CHECK(sparse({0, true, 3}) == reference);
 }
 
 TEST_CASE(
