@@ -29,26 +29,40 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   point_bodies_ = all_point_bodies();
   sync_spheres();
   rebuild();
-  compute_loads(0.0, 0.0);  // a(0); no history increment for the initial evaluation
-  choose_pair_sums();       // from the first list's touching pairs (rebuild had none to count)
+  compute_loads(0.0, 0.0, Advance::none);  // a(0); no history increment at the first loads
+  choose_pair_sums();  // from the first list's touching pairs (rebuild had none to count)
 }
 
 void Simulation::step() {
-  auto b = p_.bodies();
   const bool verlet = setup_.integrator == kernels::Integrator::velocity_verlet;
-  if (verlet) kernels::verlet_kick_drift(b, setup_.dt, setup_.box);
-  sync_spheres();
-  if (needs_rebuild()) rebuild();
+  const bool moved = move_and_sync(verlet);
+  if (moved || needs_rebuild()) rebuild();
   // Loads at the new positions (Verlet, t_{n+1}) or at the current state (Newmark, t_n).
   const double t_loads = verlet ? time() + setup_.dt : time();
   for (kernels::Roller& r : rollers_) r.angle = r.omega * t_loads;
-  compute_loads(t_loads, setup_.dt);
-  b = p_.bodies();
-  if (verlet)
-    kernels::verlet_kick(b, setup_.dt);
-  else
-    kernels::newmark_advance(b, setup_.dt, setup_.box);
+  compute_loads(t_loads, setup_.dt, verlet ? Advance::verlet_kick : Advance::newmark);
   ++step_;
+}
+
+bool Simulation::move_and_sync(bool verlet_first_half) {
+  // One region: each thread's bodies take Verlet's first half, then their spheres are synced and
+  // tested against the skin. A stage reads only what the one before wrote for the same bodies.
+  const kernels::BodyView b = p_.bodies();
+  const kernels::SphereKinematics s = p_.kinematics();
+  const kernels::PeriodicBox box = setup_.box;
+  const double dt = setup_.dt, limit2 = displacement_limit() * displacement_limit();
+  const std::size_t n_spheres = p_.sphere_total();
+  const double *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
+  const bool points = point_bodies_;
+  return kernels::parallel_chunks_any(b.n, [&](std::size_t begin, std::size_t end) {
+    if (verlet_first_half) kernels::verlet_kick_drift_range(b, dt, box, begin, end);
+    if (points)
+      kernels::sync_point_spheres_range(b, s, begin, end);
+    else
+      kernels::sync_spheres_range(b, s, begin, end);
+    const kernels::SphereRange own = kernels::spheres_of(b, n_spheres, begin, end);
+    return kernels::moved_beyond(s.x, s.y, x0, y0, box, limit2, own.begin, own.end);
+  });
 }
 
 void Simulation::after_insertion() {
@@ -80,16 +94,13 @@ bool Simulation::needs_rebuild() const {
     for (double xb : p_.x)
       if (xb < lo || xb > hi) return true;
   }
+  return false;
+}
+
+double Simulation::displacement_limit() const {
   // A pair within reach now was within skin at the last build if neither sphere moved more than
   // (skin - reach)/2 since.
-  const double half = 0.5 * (setup_.skin - setup_.laws.max_reach());
-  const double limit = half * half;
-  const std::size_t n = p_.sphere_total();
-  return kernels::parallel_any(n, [&](std::size_t i) {
-    const double dx = setup_.box.dx(p_.sx[i] - x_at_build_[i]);
-    const double dy = setup_.box.dy(p_.sy[i] - y_at_build_[i]);
-    return dx * dx + dy * dy > limit;
-  });
+  return 0.5 * (setup_.skin - setup_.laws.max_reach());
 }
 
 void Simulation::remove_outflow() {
@@ -121,27 +132,61 @@ void Simulation::choose_pair_sums() {
   scatter_sums_ = kernels::scatter_is_cheaper(contacts_.touching_pairs(), contacts_.pair_count());
 }
 
-void Simulation::compute_loads(double t_loads, double history_dt) {
+void Simulation::compute_loads(double t_loads, double history_dt, Advance then) {
   const kernels::SphereView s = p_.spheres();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
   if (!scatter_sums_) ps.within = ps.within_count = nullptr;  // only the scatter reads them
   kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
+  // One region for the stages after the pair loop: each thread sums the pair loads of its bodies'
+  // spheres, adds their boundary contacts, reduces them to its bodies and, when no field physics
+  // follows, advances those bodies. No stage reads what another thread wrote in it.
+  const kernels::BodyView b = p_.bodies();
+  const kernels::SphereKinematics k = p_.kinematics();
   const kernels::SphereForces f = p_.sphere_forces();
-  if (scatter_sums_)
-    kernels::scatter_pair_forces(s.n, ps, f);
-  else
-    kernels::gather_pair_forces(s.n, contacts_.incidence_offsets(), contacts_.incidence_entries(),
-                                ps, f);
-  if (!setup_.walls.empty() || !rollers_.empty())
-    kernels::add_boundary_forces(s, setup_.walls.data(), static_cast<int>(setup_.walls.size()),
-                                 rollers_.data(), static_cast<int>(rollers_.size()), laws,
-                                 history_dt, contacts_.boundary_state(), f);
-  if (point_bodies_)
-    kernels::reduce_point_loads(p_.bodies(), f, setup_.gx, setup_.gy);
-  else
-    kernels::reduce_body_loads(p_.bodies(), p_.kinematics(), f, setup_.gx, setup_.gy);
-  if (fields_) fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
+  const kernels::BoundaryState bs = contacts_.boundary_state();
+  const std::uint32_t *offsets = contacts_.incidence_offsets(),
+                      *entries = contacts_.incidence_entries();
+  const kernels::PlaneWall* walls = setup_.walls.data();
+  const kernels::Roller* rollers = rollers_.data();
+  const int n_walls = static_cast<int>(setup_.walls.size());
+  const int n_rollers = static_cast<int>(rollers_.size());
+  const double gx = setup_.gx, gy = setup_.gy;
+  const bool scatter = scatter_sums_, points = point_bodies_;
+  const Advance here = fields_ ? Advance::none : then;
+  kernels::parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+    const kernels::SphereRange own = kernels::spheres_of(b, s.n, begin, end);
+    if (scatter)
+      kernels::scatter_pair_forces_range(ps, f, s.n, own.begin, own.end);
+    else
+      kernels::gather_pair_forces_range(offsets, entries, ps, f, own.begin, own.end);
+    if (n_walls + n_rollers > 0)
+      kernels::add_boundary_forces_range(s, walls, n_walls, rollers, n_rollers, laws, history_dt,
+                                         bs, f, own.begin, own.end);
+    if (points)
+      kernels::reduce_point_loads_range(b, f, gx, gy, begin, end);
+    else
+      kernels::reduce_body_loads_range(b, k, f, gx, gy, begin, end);
+    advance_range(here, begin, end);
+  });
+  if (!fields_) return;
+  fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
+  if (then != Advance::none)
+    kernels::parallel_chunks(
+        b.n, [&](std::size_t begin, std::size_t end) { advance_range(then, begin, end); });
+}
+
+void Simulation::advance_range(Advance what, std::size_t begin, std::size_t end) {
+  switch (what) {
+    case Advance::none:
+      return;
+    case Advance::verlet_kick:
+      kernels::verlet_kick_range(p_.bodies(), setup_.dt, begin, end);
+      return;
+    case Advance::newmark:
+      kernels::newmark_advance_range(p_.bodies(), setup_.dt, setup_.box, begin, end);
+      return;
+  }
 }
 
 Diagnostics Simulation::diagnostics() const {

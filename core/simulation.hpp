@@ -1,7 +1,9 @@
 #pragma once
 // The Simulation owns the state and drives the step pipeline:
-//   integrate (first half) -> sync spheres -> neighbour rebuild if needed -> contact forces ->
-//   body loads -> integrate (second half).
+//   integrate (first half), sync spheres, skin test -> neighbour rebuild if needed -> pair forces
+//   -> pair sums, boundary contacts, body loads [, integrate (second half)] -> field loads ->
+//   [integrate (second half)].
+// The stages grouped by commas share one parallel region (each thread on its own bodies).
 // Results are bitwise independent of thread count, storage order and rebuild frequency
 // (docs/ARCHITECTURE.md, "Determinism").
 #include <cstdint>
@@ -107,12 +109,21 @@ class Simulation {
   /// Every body one sphere at its centre, sphere i of body i (the point-body kernels apply).
   bool all_point_bodies() const;
   void after_insertion();
+  /// Verlet's first half (when asked), the sphere sync and the skin test in one pass: whether a
+  /// sphere moved more than displacement_limit() since the last build.
+  bool move_and_sync(bool verlet_first_half);
+  /// The other reasons for a new list: the rebuild interval, a body past the outflow bounds.
   bool needs_rebuild() const;
+  double displacement_limit() const;
   void rebuild();
   /// Sets scatter_sums_ from the touching pairs of the present list.
   void choose_pair_sums();
   void remove_outflow();
-  void compute_loads(double t_loads, double history_dt);
+  /// What follows the loads of a step for each body: nothing (the first loads), Verlet's second
+  /// half, or the Newmark step.
+  enum class Advance { none, verlet_kick, newmark };
+  void compute_loads(double t_loads, double history_dt, Advance then);
+  void advance_range(Advance what, std::size_t begin, std::size_t end);
 
   ParticleStore p_;
   SimulationSetup setup_;

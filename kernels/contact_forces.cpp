@@ -130,10 +130,8 @@ ContactEnergy pair_contact_energy(const SphereView& s, const PeriodicBox& box,
   return e;
 }
 
-namespace {
-
-void gather_range(const std::uint32_t* offsets, const std::uint32_t* entries, PairState st,
-                  SphereForces f, std::size_t begin, std::size_t end) {
+void gather_pair_forces_range(const std::uint32_t* offsets, const std::uint32_t* entries,
+                              PairState st, SphereForces f, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
     for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
@@ -156,6 +154,8 @@ void gather_range(const std::uint32_t* offsets, const std::uint32_t* entries, Pa
   }
 }
 
+namespace {
+
 void zero_range(SphereForces f, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
     f.fx[i] = 0.0;
@@ -169,7 +169,7 @@ void zero_range(SphereForces f, std::size_t begin, std::size_t end) {
 void gather_pair_forces(std::size_t n_spheres, const std::uint32_t* offsets,
                         const std::uint32_t* entries, const PairState& st, SphereForces f) {
   parallel_chunks(n_spheres, [&](std::size_t begin, std::size_t end) {
-    gather_range(offsets, entries, st, f, begin, end);
+    gather_pair_forces_range(offsets, entries, st, f, begin, end);
   });
 }
 
@@ -200,14 +200,19 @@ void scatter_range(PairState st, SphereForces f, std::size_t begin, std::size_t 
 
 }  // namespace
 
+void scatter_pair_forces_range(PairState st, SphereForces f, std::size_t n_spheres,
+                               std::size_t begin, std::size_t end) {
+  if (begin == 0 && end == n_spheres)
+    scatter_range<true>(st, f, begin, end);
+  else
+    scatter_range<false>(st, f, begin, end);
+}
+
 void scatter_pair_forces(std::size_t n_spheres, const PairState& st, SphereForces f) {
   // Each thread owns a range of spheres and makes the additions to those only: the one-thread
   // scatter's additions, split by sphere. Every thread reads all the index lists.
   parallel_chunks(n_spheres, [&](std::size_t begin, std::size_t end) {
-    if (begin == 0 && end == n_spheres)
-      scatter_range<true>(st, f, begin, end);
-    else
-      scatter_range<false>(st, f, begin, end);
+    scatter_pair_forces_range(st, f, n_spheres, begin, end);
   });
 }
 
@@ -241,9 +246,12 @@ void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law,
   tq -= lever * f.f_s;
 }
 
-void boundary_range(SphereView s, const PlaneWall* walls, int n_walls, const Roller* rollers,
-                    int n_rollers, ContactLawTable laws, double dt, BoundaryState st,
-                    SphereForces f, std::size_t begin, std::size_t end) {
+}  // namespace
+
+void add_boundary_forces_range(SphereView s, const PlaneWall* walls, int n_walls,
+                               const Roller* rollers, int n_rollers, ContactLawTable laws,
+                               double dt, BoundaryState st, SphereForces f, std::size_t begin,
+                               std::size_t end) {
   const std::size_t n = s.n;
   for (std::size_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, tq = 0.0, max_xi = 0.0;
@@ -299,16 +307,6 @@ void boundary_range(SphereView s, const PlaneWall* walls, int n_walls, const Rol
     f.torque[i] += tq;
     st.overlap[i] = max_xi;
   }
-}
-
-}  // namespace
-
-void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
-                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
-                         double dt, BoundaryState st, SphereForces f) {
-  parallel_chunks(s.n, [&](std::size_t begin, std::size_t end) {
-    boundary_range(s, walls, n_walls, rollers, n_rollers, laws, dt, st, f, begin, end);
-  });
 }
 
 }  // namespace tonerdem::kernels

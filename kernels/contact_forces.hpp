@@ -83,6 +83,13 @@ void scatter_pair_forces(std::size_t n_spheres, const PairState& state, SphereFo
 /// when fewer than a quarter touch (PERFORMANCE.md §1).
 bool scatter_is_cheaper(std::size_t touching, std::size_t listed);
 
+/// The two sums for the spheres [begin, end) only (one thread's share; n_spheres in all), the
+/// same bits: for a caller that runs them in one parallel region with other per-sphere stages.
+void gather_pair_forces_range(const std::uint32_t* offsets, const std::uint32_t* entries,
+                              PairState state, SphereForces f, std::size_t begin, std::size_t end);
+void scatter_pair_forces_range(PairState state, SphereForces f, std::size_t n_spheres,
+                               std::size_t begin, std::size_t end);
+
 /// Plane wall: points with (x - p).n > 0 are inside the domain. Surface velocity (ux, uy).
 struct PlaneWall {
   double px = 0.0, py = 0.0, nx = 0.0, ny = 1.0;
@@ -109,9 +116,11 @@ struct BoundaryState {
   double* __restrict overlap = nullptr;  ///< per sphere: the largest boundary overlap [m]
 };
 
-/// Adds the boundary contact forces to f, boundary by boundary in a fixed order.
-void add_boundary_forces(const SphereView& s, const PlaneWall* walls, int n_walls,
-                         const Roller* rollers, int n_rollers, const ContactLawTable& laws,
-                         double dt, BoundaryState state, SphereForces f);
+/// Adds the boundary contact forces to f for the spheres [begin, end), boundary by boundary in a
+/// fixed order.
+void add_boundary_forces_range(SphereView s, const PlaneWall* walls, int n_walls,
+                               const Roller* rollers, int n_rollers, ContactLawTable laws,
+                               double dt, BoundaryState state, SphereForces f, std::size_t begin,
+                               std::size_t end);
 
 }  // namespace tonerdem::kernels

@@ -6,8 +6,6 @@
 
 namespace tonerdem::kernels {
 
-namespace {
-
 // Each kernel over [begin, end); its arguments are by value, so the loop keeps them in registers.
 
 void verlet_kick_drift_range(BodyView b, double dt, PeriodicBox box, std::size_t begin,
@@ -116,8 +114,6 @@ void reduce_body_loads_range(BodyView b, SphereKinematics s, SphereForces f, dou
     b.torque[i] = tq;
   }
 }
-
-}  // namespace
 
 void verlet_kick_drift(BodyView b, double dt, const PeriodicBox& box) {
   parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {

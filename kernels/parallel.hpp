@@ -12,6 +12,18 @@ namespace tonerdem::kernels {
 /// Whether a loop runs on the calling thread alone.
 inline bool runs_inline() { return omp_in_parallel() || omp_get_max_threads() == 1; }
 
+/// The calling thread's share of [0, n) under schedule(static) (inside a parallel region).
+struct Chunk {
+  std::size_t begin, end;
+};
+inline Chunk static_chunk(std::size_t n) {
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const auto t = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t share = n / threads, extra = n % threads;
+  const std::size_t begin = t * share + (t < extra ? t : extra);
+  return {begin, begin + share + (t < extra ? 1 : 0)};
+}
+
 /// body(i) for every i in [0, n), inline or split statically over the OpenMP threads. Each
 /// iteration writes only its own outputs, so the results do not depend on the number of threads.
 template <class Body>
@@ -36,24 +48,23 @@ void parallel_chunks(std::size_t n, const Body& body) {
   }
 #pragma omp parallel
   {
-    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t share = n / threads, extra = n % threads;
-    const std::size_t begin = t * share + (t < extra ? t : extra);
-    body(begin, begin + share + (t < extra ? 1 : 0));
+    const Chunk c = static_chunk(n);
+    body(c.begin, c.end);
   }
 }
 
-/// Whether pred(i) holds for some i in [0, n); every i is evaluated.
-template <class Pred>
-bool parallel_any(std::size_t n, const Pred& pred) {
+/// As parallel_chunks, for a body(begin, end) that returns a bool: whether it returned true for
+/// some share. Several per-element stages can so share one region (one fork and join instead of
+/// one per stage) when each stage reads only what the earlier ones wrote in the same share.
+template <class Body>
+bool parallel_chunks_any(std::size_t n, const Body& body) {
+  if (runs_inline()) return body(std::size_t{0}, n);
   bool any = false;
-  if (runs_inline()) {
-    for (std::size_t i = 0; i < n; ++i) any = pred(i) || any;
-    return any;
+#pragma omp parallel reduction(|| : any)
+  {
+    const Chunk c = static_chunk(n);
+    any = body(c.begin, c.end);
   }
-#pragma omp parallel for schedule(static) reduction(|| : any)
-  for (std::size_t i = 0; i < n; ++i) any = pred(i) || any;
   return any;
 }
 

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <vector>
 
@@ -45,13 +46,23 @@ TEST_CASE("parallel loops visit every index once, split as schedule(static)", "[
   CHECK(owner_chunks == owner_static);  // the same thread meets the same elements in every loop
 }
 
-TEST_CASE("parallel_any finds a single true index at any thread count", "[kernels]") {
-  const int threads = GENERATE(1, 2);
+TEST_CASE("parallel_chunks_any covers [0, n) once and reports a share that returned true",
+          "[kernels]") {
+  const int threads = GENERATE(1, 2, 3);
+  CAPTURE(threads);
   with_threads(threads, [&] {
-    for (const std::size_t hit : {std::size_t{0}, std::size_t{499}, std::size_t{999}})
-      CHECK(kernels::parallel_any(1000, [&](std::size_t i) { return i == hit; }));
-    CHECK_FALSE(kernels::parallel_any(1000, [](std::size_t) { return false; }));
-    CHECK_FALSE(kernels::parallel_any(0, [](std::size_t) { return true; }));
+    std::vector<int> visits(1001, 0);
+    const auto hit_at = [&](std::size_t hit) {
+      return kernels::parallel_chunks_any(visits.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) ++visits[i];
+        return hit >= begin && hit < end;
+      });
+    };
+    for (const std::size_t hit : {std::size_t{0}, std::size_t{500}, std::size_t{1000}})
+      CHECK(hit_at(hit));
+    CHECK_FALSE(hit_at(visits.size()));
+    CHECK(std::all_of(visits.begin(), visits.end(), [](int v) { return v == 4; }));
+    CHECK_FALSE(kernels::parallel_chunks_any(0, [](std::size_t, std::size_t) { return false; }));
   });
 }
 

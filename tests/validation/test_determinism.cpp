@@ -7,7 +7,9 @@
 #include <numeric>
 
 #include "core/hex2d.hpp"
+#include "core/line_print.hpp"
 #include "support/systems.hpp"
+#include "support/tiny_print.hpp"
 
 using namespace tonerdem;
 
@@ -54,7 +56,8 @@ Trajectory run_hex2d(const Variant& v, std::uint64_t steps,
   return state_by_id(sim.particles());
 }
 
-Trajectory run_gas(const Variant& v, std::uint64_t steps) {
+Trajectory run_gas(const Variant& v, std::uint64_t steps,
+                   kernels::Integrator integrator = kernels::Integrator::velocity_verlet) {
   omp_set_num_threads(v.threads);
   testing::GasOptions o;
   o.count = 30;
@@ -62,6 +65,7 @@ Trajectory run_gas(const Variant& v, std::uint64_t steps) {
   ParticleStore p = base.particles();
   SimulationSetup s = base.setup();
   s.rebuild_every = v.rebuild_every;
+  s.integrator = integrator;
   if (v.shuffled) shuffle_storage(p);
   Simulation sim(std::move(p), std::move(s));
   sim.run(steps);
@@ -100,4 +104,35 @@ TEST_CASE(
   CHECK(run_gas({20, false, 1}, 5000) == reference);
   CHECK(run_gas({0, true, 1}, 5000) == reference);
   CHECK(run_gas({0, false, 2}, 5000) == reference);
+}
+
+TEST_CASE(
+    "clustered-particle trajectories under the Newmark scheme are bitwise identical across "
+    "storage order and threads",
+    "[determinism]") {
+  const auto newmark = [](const Variant& v) {
+    return run_gas(v, 5000, kernels::Integrator::newmark_explicit);
+  };
+  const Trajectory reference = newmark({});
+  CHECK(newmark({0, false, 2}) == reference);
+  CHECK(newmark({0, true, 3}) == reference);
+  CHECK(reference != run_gas({}, 5000));  // the scheme did change
+}
+
+TEST_CASE(
+    "a line print (field physics, rollers, inflow, outflow) is bitwise identical on 1, 2 "
+    "and 3 threads",
+    "[determinism]") {
+  const Config c = testing::tiny_print();
+  const int saved = omp_get_max_threads();
+  const auto digest = [&](int threads) {
+    omp_set_num_threads(threads);
+    LinePrint print(c, 0);
+    for (int k = 0; k < 120000 && !print.finished(); ++k) print.advance();  // the track is on
+    return print.result().state_digest;
+  };
+  const std::uint64_t one = digest(1);
+  CHECK(digest(2) == one);
+  CHECK(digest(3) == one);
+  omp_set_num_threads(saved);
 }
