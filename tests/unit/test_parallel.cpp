@@ -46,7 +46,7 @@ TEST_CASE("parallel loops visit every index once, split as schedule(static)", "[
   CHECK(owner_chunks == owner_static);  // the same thread meets the same elements in every loop
 }
 
-TEST_CASE("parallel_chunks_any covers [0, n) once and reports a share that returned true",
+TEST_CASE("parallel_chunks_any covers every index once and reports a share that returned true",
           "[kernels]") {
   const int threads = GENERATE(1, 2, 3);
   CAPTURE(threads);
