@@ -50,7 +50,7 @@ bool Simulation::move_and_sync(bool verlet_first_half) {
   const kernels::BodyView b = p_.bodies();
   const kernels::SphereKinematics s = p_.kinematics();
   const kernels::PeriodicBox box = setup_.box;
-  const double dt = setup_.dt, limit2 = displacement_limit() * displacement_limit();
+  const double dt = setup_.dt, limit = displacement_limit(), limit2 = limit * limit;
   const std::size_t n_spheres = p_.sphere_total();
   const double *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
   const bool points = point_bodies_;
@@ -60,7 +60,7 @@ bool Simulation::move_and_sync(bool verlet_first_half) {
       kernels::sync_point_spheres_range(b, s, begin, end);
     else
       kernels::sync_spheres_range(b, s, begin, end);
-    const kernels::SphereRange own = kernels::spheres_of(b, n_spheres, begin, end);
+    const kernels::IndexRange own = kernels::spheres_of(b, n_spheres, begin, end);
     return kernels::moved_beyond(s.x, s.y, x0, y0, box, limit2, own.begin, own.end);
   });
 }
@@ -155,7 +155,7 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
   const bool scatter = scatter_sums_, points = point_bodies_;
   const Advance here = fields_ ? Advance::none : then;
   kernels::parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
-    const kernels::SphereRange own = kernels::spheres_of(b, s.n, begin, end);
+    const kernels::IndexRange own = kernels::spheres_of(b, s.n, begin, end);
     if (scatter)
       kernels::scatter_pair_forces_range(ps, f, s.n, own.begin, own.end);
     else

@@ -48,11 +48,8 @@ void reduce_point_loads_range(BodyView b, SphereForces f, double gx, double gy, 
 
 /// The spheres of the bodies [begin, end) of a store of n_spheres spheres: contiguous, as each
 /// body's spheres follow those of the body before.
-struct SphereRange {
-  std::size_t begin, end;
-};
-inline SphereRange spheres_of(const BodyView& b, std::size_t n_spheres, std::size_t begin,
-                              std::size_t end) {
+inline IndexRange spheres_of(const BodyView& b, std::size_t n_spheres, std::size_t begin,
+                             std::size_t end) {
   if (begin == end) return {0, 0};
   return {b.first_sphere[begin], end == b.n ? n_spheres : std::size_t{b.first_sphere[end]}};
 }

@@ -7,16 +7,15 @@
 
 #include <cstddef>
 
+#include "kernels/views.hpp"
+
 namespace tonerdem::kernels {
 
 /// Whether a loop runs on the calling thread alone.
 inline bool runs_inline() { return omp_in_parallel() || omp_get_max_threads() == 1; }
 
 /// The calling thread's share of [0, n) under schedule(static) (inside a parallel region).
-struct Chunk {
-  std::size_t begin, end;
-};
-inline Chunk static_chunk(std::size_t n) {
+inline IndexRange static_chunk(std::size_t n) {
   const auto threads = static_cast<std::size_t>(omp_get_num_threads());
   const auto t = static_cast<std::size_t>(omp_get_thread_num());
   const std::size_t share = n / threads, extra = n % threads;
@@ -48,7 +47,7 @@ void parallel_chunks(std::size_t n, const Body& body) {
   }
 #pragma omp parallel
   {
-    const Chunk c = static_chunk(n);
+    const IndexRange c = static_chunk(n);
     body(c.begin, c.end);
   }
 }
@@ -62,7 +61,7 @@ bool parallel_chunks_any(std::size_t n, const Body& body) {
   bool any = false;
 #pragma omp parallel reduction(|| : any)
   {
-    const Chunk c = static_chunk(n);
+    const IndexRange c = static_chunk(n);
     any = body(c.begin, c.end);
   }
   return any;

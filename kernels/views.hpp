@@ -6,6 +6,11 @@
 
 namespace tonerdem::kernels {
 
+/// The half-open index range [begin, end).
+struct IndexRange {
+  std::size_t begin, end;
+};
+
 /// Periodic box: a dimension with period > 0 is periodic (minimum image), 0 means open.
 struct PeriodicBox {
   double origin_x = 0.0, origin_y = 0.0;
