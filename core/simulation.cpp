@@ -26,7 +26,7 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
                         static_cast<int>(r.profile.size()), r.material});
   if (setup_.fields) fields_.emplace(*setup_.fields);
   contacts_.resize_spheres(p_.sphere_total());
-  point_bodies_ = all_point_bodies();
+  set_point_bodies();
   sync_spheres();
   rebuild();
   compute_loads(0.0, 0.0, Advance::none);  // a(0); no history increment at the first loads
@@ -53,9 +53,11 @@ bool Simulation::move_and_sync(bool verlet_first_half) {
   const double dt = setup_.dt, limit = displacement_limit(), limit2 = limit * limit;
   const std::size_t n_spheres = p_.sphere_total();
   const double *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
-  const bool points = point_bodies_;
+  const bool points = point_bodies_, alias = alias_spheres_;
+  spheres_stale_ = alias;
   return kernels::parallel_chunks_any(b.n, [&](std::size_t begin, std::size_t end) {
     if (verlet_first_half) kernels::verlet_kick_drift_range(b, dt, box, begin, end);
+    if (alias) return kernels::moved_beyond(b.x, b.y, x0, y0, box, limit2, begin, end);
     if (points)
       kernels::sync_point_spheres_range(b, s, begin, end);
     else
@@ -67,7 +69,7 @@ bool Simulation::move_and_sync(bool verlet_first_half) {
 
 void Simulation::after_insertion() {
   contacts_.append_spheres(p_.sphere_total());
-  point_bodies_ = all_point_bodies();
+  set_point_bodies();
   sync_spheres();
   rebuild();
 }
@@ -77,6 +79,29 @@ void Simulation::sync_spheres() {
     kernels::sync_point_spheres(p_.bodies(), p_.kinematics());
   else
     kernels::sync_spheres(p_.bodies(), p_.kinematics());
+  spheres_stale_ = false;
+}
+
+void Simulation::refresh_spheres() const {
+  // Only the sphere columns change, which the steps would otherwise keep as a copy of the bodies.
+  if (spheres_stale_) const_cast<Simulation*>(this)->sync_spheres();
+}
+
+void Simulation::set_point_bodies() {
+  point_bodies_ = all_point_bodies();
+  alias_spheres_ = point_bodies_ && !fields_;
+}
+
+kernels::SphereView Simulation::sphere_view() const {
+  kernels::SphereView v = p_.spheres();
+  if (alias_spheres_) {
+    v.x = p_.x.data();
+    v.y = p_.y.data();
+    v.vx = p_.vx.data();
+    v.vy = p_.vy.data();
+    v.omega = p_.omega.data();
+  }
+  return v;
 }
 
 bool Simulation::all_point_bodies() const {
@@ -119,10 +144,11 @@ void Simulation::rebuild() {
   remove_outflow();
   choose_pair_sums();  // from the list being replaced, once per rebuild
   std::vector<kernels::SpherePair> pairs;
-  kernels::find_pairs(p_.spheres(), setup_.box, setup_.skin, scratch_, pairs);
+  const kernels::SphereView s = sphere_view();
+  kernels::find_pairs(s, setup_.box, setup_.skin, scratch_, pairs);
   contacts_.adopt_pairs(std::move(pairs), p_.sphere_total());
-  x_at_build_ = p_.sx;
-  y_at_build_ = p_.sy;
+  x_at_build_.assign(s.x, s.x + s.n);
+  y_at_build_.assign(s.y, s.y + s.n);
   material_ = kernels::shared_material(p_.spheres());
   ++rebuilds_;
 }
@@ -133,7 +159,7 @@ void Simulation::choose_pair_sums() {
 }
 
 void Simulation::compute_loads(double t_loads, double history_dt, Advance then) {
-  const kernels::SphereView s = p_.spheres();
+  const kernels::SphereView s = sphere_view();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
   if (!scatter_sums_) ps.within = ps.within_count = nullptr;  // only the scatter reads them
@@ -198,7 +224,7 @@ Diagnostics Simulation::diagnostics() const {
     return 0.5 * p_.mass[i] * v2 + 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
   });
   const kernels::ContactEnergy ce = contacts_.contact_energy(
-      p_.spheres(), setup_.box, setup_.laws.view(), setup_.walls, rollers_);
+      sphere_view(), setup_.box, setup_.laws.view(), setup_.walls, rollers_);
   d.elastic_energy = ce.elastic;
   d.max_overlap = ce.max_overlap;
   d.pair_contacts = contacts_.touching_pairs();

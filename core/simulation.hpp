@@ -62,6 +62,7 @@ class Simulation {
   /// bodies start without contact history and feel loads from the next step on.
   template <class Add>
   void insert(Add&& add) {
+    refresh_spheres();  // `add` may read the sphere columns (free space for new bodies)
     add(p_);
     after_insertion();
   }
@@ -80,7 +81,12 @@ class Simulation {
   std::uint64_t rebuild_count() const { return rebuilds_; }
   /// Bodies removed by the outflow (keep_x) so far, the initial state's included.
   std::uint64_t removed_count() const { return removed_; }
-  const ParticleStore& particles() const { return p_; }
+  /// The particles, their sphere columns up to date (see spheres_stale_). Not to be called from
+  /// several threads at once: the first call after a step may bring the sphere columns up to date.
+  const ParticleStore& particles() const {
+    refresh_spheres();
+    return p_;
+  }
   const ContactStore& contacts() const { return contacts_; }
   const SimulationSetup& setup() const { return setup_; }
   const FieldPhysics* fields() const { return fields_ ? &*fields_ : nullptr; }
@@ -90,6 +96,7 @@ class Simulation {
   /// same particles and setup and then given this state continues exactly as the original would.
   template <class Archive>
   void visit_state(Archive& a) {
+    refresh_spheres();
     a.group("particles", [&] { p_.visit_state(a); });
     a.group("contacts", [&] { contacts_.visit_state(a); });
     a("x_at_build", x_at_build_);
@@ -100,7 +107,7 @@ class Simulation {
     a("gx", setup_.gx);
     a("gy", setup_.gy);
     a.fields("roller_angles", rollers_, &kernels::Roller::angle);
-    point_bodies_ = all_point_bodies();  // a restored store may have another shape
+    set_point_bodies();  // a restored store may have another shape
     material_ = kernels::shared_material(p_.spheres());
   }
 
@@ -108,9 +115,16 @@ class Simulation {
   void sync_spheres();
   /// Every body one sphere at its centre, sphere i of body i (the point-body kernels apply).
   bool all_point_bodies() const;
+  /// Sets point_bodies_ and alias_spheres_ from the store's shape.
+  void set_point_bodies();
+  /// The spheres as the kernels see them: with alias_spheres_, the world state of sphere i is
+  /// read from the columns of body i (it sits at the body's centre), not from the sphere columns.
+  kernels::SphereView sphere_view() const;
+  /// Copies the body state into the sphere columns if the steps left them stale.
+  void refresh_spheres() const;
   void after_insertion();
-  /// Verlet's first half (when asked), the sphere sync and the skin test in one pass: whether a
-  /// sphere moved more than displacement_limit() since the last build.
+  /// Verlet's first half (when asked), the sphere sync (none with alias_spheres_) and the skin
+  /// test in one pass: whether a sphere moved more than displacement_limit() since the last build.
   bool move_and_sync(bool verlet_first_half);
   /// The other reasons for a new list: the rebuild interval, a body past the outflow bounds.
   bool needs_rebuild() const;
@@ -133,7 +147,13 @@ class Simulation {
   kernels::NeighborScratch scratch_;
   std::vector<double> x_at_build_, y_at_build_;
   std::uint64_t step_ = 0, rebuilds_ = 0, removed_ = 0;
-  bool point_bodies_ = false;             ///< all_point_bodies(), kept with the store's shape
+  bool point_bodies_ = false;  ///< all_point_bodies(), kept with the store's shape
+  /// Point bodies and no field physics: the steps read the body columns in place of the spheres'
+  /// world state and leave the sphere columns stale, so that no step copies them (a streaming
+  /// pass over 5 columns, ~7% of a hex2d step at 10^6 particles); refresh_spheres() brings them
+  /// back.
+  bool alias_spheres_ = false;
+  mutable bool spheres_stale_ = false;
   bool scatter_sums_ = false;             ///< sum pair loads by scatter_pair_forces (few touching)
   std::optional<std::uint8_t> material_;  ///< kernels::shared_material, kept from the last rebuild
 };
