@@ -29,7 +29,7 @@ Timing time_steps(Simulation& sim, long warmup, long steps) {
   t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t.cpu_seconds = process_cpu_seconds() - cpu0;
   t.steps = steps;
-  t.particles = sim.particles().body_count();
+  t.particles = sim.body_count();
   const double n = static_cast<double>(t.particles);
   t.particle_steps_per_s = n * static_cast<double>(steps) / t.wall_seconds;
   t.contacts_per_particle = 2.0 * static_cast<double>(sim.contacts().touching_pairs()) / n;

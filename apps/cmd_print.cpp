@@ -59,7 +59,7 @@ LinePrint start_print(const PrintOptions& o) {
 constexpr std::size_t kBodiesPerThread = 500;
 
 void warn_if_too_few_to_share(const LinePrint& print, int threads) {
-  const std::size_t bodies = print.simulation().particles().body_count();
+  const std::size_t bodies = print.simulation().body_count();
   if (threads < 2 || bodies >= kBodiesPerThread * static_cast<std::size_t>(threads)) return;
   std::fprintf(stderr,
                "tonerdem: warning: --threads %d on a print of %zu particles: its loops are too "

@@ -51,7 +51,7 @@ void LinePrint::advance() {
     while (layer->slabs_added() < layer->slabs_due(sim_.time()))
       sim_.insert([&](ParticleStore& p) { layer->add_slab(p); });
   recorder_.observe(sim_.particles(), sim_.time());
-  particle_steps_ += static_cast<double>(sim_.particles().body_count());
+  particle_steps_ += static_cast<double>(sim_.body_count());
 }
 
 void LinePrint::write_checkpoint(const std::string& path, double wall_seconds) const {
@@ -64,7 +64,7 @@ LinePrintResult LinePrint::result() const {
   LinePrintResult r;
   r.steps = sim_.step_count();
   r.particle_steps = particle_steps_;
-  r.bodies_end = sim_.particles().body_count();
+  r.bodies_end = sim_.body_count();
   r.footprints = recorder_.footprints().size();
   r.inflow_particles = supply_.drum.particles_added() + supply_.roller.particles_added();
   r.bodies_initial = initial_bodies_;
@@ -117,8 +117,8 @@ LinePrintResult run_line_print(LinePrint& print, const LinePrintHooks& hooks,
     if (hooks.progress && k % 20000 == 0)
       hooks.progress(
           {static_cast<double>(k - first) / static_cast<double>(print.total_steps() - first),
-           elapsed(), print.particle_steps() - start_particle_steps, sim.particles().body_count(),
-           k, print.inflow_added(), sim.removed_count()});
+           elapsed(), print.particle_steps() - start_particle_steps, sim.body_count(), k,
+           print.inflow_added(), sim.removed_count()});
     if (hooks.snapshot && !snapped && sim.time() >= hooks.snapshot_time) {
       hooks.snapshot(sim.particles());
       snapped = true;

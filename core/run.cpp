@@ -39,7 +39,8 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   RunSummary s;
   s.bodies_start = sc.particles.body_count();
   Simulation sim(std::move(sc.particles), std::move(sc.setup));  // validates dt before any output
-  HealthMonitor health(c.health, sim);  // NumericalFault on a blow-up
+  // Throws NumericalFault on a blow-up.
+  HealthMonitor health(c.health, sim);
 
   io::Hdf5File file = io::Hdf5File::create(o.output);
   write_provenance(file, c, o.threads, "settling");
@@ -59,7 +60,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   for (std::uint64_t k = 1; k <= steps; ++k) {
     sim.step();
     health.after_step(sim);
-    particle_steps += static_cast<double>(sim.particles().body_count());
+    particle_steps += static_cast<double>(sim.body_count());
     if (k % ts_every == 0) diagnostics.record(sim);
     if (k % snap_every == 0 || k == steps) snapshots.record(sim);
     const auto now = std::chrono::steady_clock::now();
@@ -69,7 +70,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
                    "\r[run] %5.1f%%  t = %.3g s  ETA %.0f s  %.3g particle-steps/s  %zu particles ",
                    100.0 * static_cast<double>(k) / static_cast<double>(steps), sim.time(),
                    el * static_cast<double>(steps - k) / static_cast<double>(k),
-                   particle_steps / el, sim.particles().body_count());
+                   particle_steps / el, sim.body_count());
       last_report = now;
     }
   }
@@ -77,7 +78,7 @@ RunSummary run_settling(const Config& c, const RunOptions& o) {
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.particle_steps_per_s = particle_steps / s.wall_seconds;
   s.steps = steps;
-  s.bodies_end = sim.particles().body_count();
+  s.bodies_end = sim.body_count();
   s.snapshots = snapshots.count();
   s.output = o.output;
   s.xdmf = std::filesystem::path(o.output).replace_extension(".xmf").string();

@@ -54,7 +54,7 @@ bool Simulation::move_and_sync(bool verlet_first_half) {
   const std::size_t n_spheres = p_.sphere_total();
   const double *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
   const bool points = point_bodies_, alias = alias_spheres_;
-  spheres_stale_ = alias;
+  if (alias) spheres_stale_ = true;
   return kernels::parallel_chunks_any(b.n, [&](std::size_t begin, std::size_t end) {
     if (verlet_first_half) kernels::verlet_kick_drift_range(b, dt, box, begin, end);
     if (alias) return kernels::moved_beyond(b.x, b.y, x0, y0, box, limit2, begin, end);

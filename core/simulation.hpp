@@ -79,6 +79,7 @@ class Simulation {
   double time() const { return static_cast<double>(step_) * setup_.dt; }
   std::uint64_t step_count() const { return step_; }
   std::uint64_t rebuild_count() const { return rebuilds_; }
+  std::size_t body_count() const { return p_.body_count(); }
   /// Bodies removed by the outflow (keep_x) so far, the initial state's included.
   std::uint64_t removed_count() const { return removed_; }
   /// The particles, their sphere columns up to date (see spheres_stale_). Not to be called from
