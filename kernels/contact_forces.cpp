@@ -19,6 +19,19 @@ struct TouchingBlock {
   double dx[pair_block], dy[pair_block], r[pair_block], inv_r[pair_block];
 };
 
+/// r = sqrt(r2) in place and inv_r = 1/r, in the widest vectors the CPU has (a clone chosen at
+/// load time): the divider's throughput per element grows with the width. Each result is
+/// correctly rounded (IEEE sqrt and division) whatever the width, and there is no product to
+/// contract into an FMA, so the bits do not depend on the clone.
+[[gnu::target_clones("avx512f", "avx2", "default")]] void root_and_inverse(double* __restrict r,
+                                                                           double* __restrict inv_r,
+                                                                           std::uint32_t n) {
+  for (std::uint32_t j = 0; j < n; ++j) {
+    r[j] = std::sqrt(r[j]);
+    inv_r[j] = 1.0 / r[j];
+  }
+}
+
 /// Blocks [first, end) of the pair list, each in three passes: distances (resets the pairs out of
 /// reach and compacts those within it), r and 1/r of the compacted pairs (independent iterations,
 /// which vectorise: the divider's latency no longer stalls each pair), then the contact law. The
@@ -51,10 +64,7 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
       std::copy(t.k, t.k + t.n, st.within + k0);
       st.within_count[blk] = t.n;
     }
-    for (std::uint32_t j = 0; j < t.n; ++j) {
-      t.r[j] = std::sqrt(t.r[j]);
-      t.inv_r[j] = 1.0 / t.r[j];
-    }
+    root_and_inverse(t.r, t.inv_r, t.n);
     for (std::uint32_t j = 0; j < t.n; ++j) {
       const std::uint32_t k = t.k[j], a = st.pairs[k].a, b = st.pairs[k].b;
       const ContactLaw& law = law_of(a, b);
