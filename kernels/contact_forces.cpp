@@ -19,17 +19,45 @@ struct TouchingBlock {
   double dx[pair_block], dy[pair_block], r[pair_block], inv_r[pair_block];
 };
 
-/// r = sqrt(r2) in place and inv_r = 1/r, in the widest vectors the CPU has (a clone chosen at
-/// load time): the divider's throughput per element grows with the width. Each result is
-/// correctly rounded (IEEE sqrt and division) whatever the width, and there is no product to
-/// contract into an FMA, so the bits do not depend on the clone.
-[[gnu::target_clones("avx512f", "avx2", "default")]] void root_and_inverse(double* __restrict r,
-                                                                           double* __restrict inv_r,
-                                                                           std::uint32_t n) {
+/// r = sqrt(r2) in place and inv_r = 1/r: the loop that each ISA version below compiles for its
+/// vector width. The divider's throughput per element grows with the width. Square root and
+/// division are correctly rounded at any width, and there is no product to contract into an FMA,
+/// so the bits do not depend on the version.
+[[gnu::always_inline]] inline void root_and_inverse_loop(double* __restrict r,
+                                                         double* __restrict inv_r,
+                                                         std::uint32_t n) {
   for (std::uint32_t j = 0; j < n; ++j) {
     r[j] = std::sqrt(r[j]);
     inv_r[j] = 1.0 / r[j];
   }
+}
+
+[[gnu::target("avx512f")]] void root_and_inverse_avx512(double* __restrict r,
+                                                        double* __restrict inv_r, std::uint32_t n) {
+  root_and_inverse_loop(r, inv_r, n);
+}
+[[gnu::target("avx2")]] void root_and_inverse_avx2(double* __restrict r, double* __restrict inv_r,
+                                                   std::uint32_t n) {
+  root_and_inverse_loop(r, inv_r, n);
+}
+void root_and_inverse_baseline(double* __restrict r, double* __restrict inv_r, std::uint32_t n) {
+  root_and_inverse_loop(r, inv_r, n);
+}
+
+using RootAndInverse = void (*)(double*, double*, std::uint32_t);
+
+/// The widest version this CPU runs. Chosen in plain code, not by an ifunc resolver (GCC's
+/// target_clones): a resolver runs before ThreadSanitizer's runtime is up and crashes it.
+RootAndInverse root_and_inverse_for_this_cpu() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return root_and_inverse_avx512;
+  if (__builtin_cpu_supports("avx2")) return root_and_inverse_avx2;
+  return root_and_inverse_baseline;
+}
+
+void root_and_inverse(double* r, double* inv_r, std::uint32_t n) {
+  static const RootAndInverse version = root_and_inverse_for_this_cpu();
+  version(r, inv_r, n);
 }
 
 /// Blocks [first, end) of the pair list, each in three passes: distances (resets the pairs out of
