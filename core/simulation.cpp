@@ -90,6 +90,8 @@ void Simulation::refresh_spheres() const {
 void Simulation::set_point_bodies() {
   point_bodies_ = all_point_bodies();
   alias_spheres_ = point_bodies_ && !fields_;
+  // With the spheres in ID order the key-sorted pair list is sorted by storage index too.
+  finish_behind_pairs_ = point_bodies_ && std::is_sorted(p_.sphere_id.begin(), p_.sphere_id.end());
 }
 
 kernels::SphereView Simulation::sphere_view() const {
@@ -163,10 +165,9 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
   if (!scatter_sums_) ps.within = ps.within_count = nullptr;  // only the scatter reads them
-  kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
-  // One region for the stages after the pair loop: each thread sums the pair loads of its bodies'
-  // spheres, adds their boundary contacts, reduces them to its bodies and, when no field physics
-  // follows, advances those bodies. No stage reads what another thread wrote in it.
+  // The stages after the pair loop, for a range of bodies and their spheres: the pair loads'
+  // sums, the boundary contacts, the reduction to the bodies and, when no field physics follows,
+  // the body's advance. Each reads only what the earlier ones wrote for the same bodies.
   const kernels::BodyView b = p_.bodies();
   const kernels::SphereKinematics k = p_.kinematics();
   const kernels::SphereForces f = p_.sphere_forces();
@@ -180,7 +181,7 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
   const double gx = setup_.gx, gy = setup_.gy;
   const bool scatter = scatter_sums_, points = point_bodies_;
   const Advance here = fields_ ? Advance::none : then;
-  kernels::parallel_chunks(b.n, [&](std::size_t begin, std::size_t end) {
+  const auto finish = [&](std::size_t begin, std::size_t end) {
     const kernels::IndexRange own = kernels::spheres_of(b, s.n, begin, end);
     if (scatter)
       kernels::scatter_pair_forces_range(ps, f, s.n, own.begin, own.end);
@@ -194,7 +195,15 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
     else
       kernels::reduce_body_loads_range(b, k, f, gx, gy, begin, end);
     advance_range(here, begin, end);
-  });
+  };
+  if (finish_behind_pairs_ && !scatter) {
+    // Body i is sphere i: each is finished behind the pair loop, as soon as all its pairs are.
+    kernels::compute_pair_forces_then(s, setup_.box, laws, history_dt, ps, material_, offsets,
+                                      entries, finish);
+  } else {
+    kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
+    kernels::parallel_chunks(b.n, finish);
+  }
   if (!fields_) return;
   fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
   if (then != Advance::none)

@@ -116,7 +116,7 @@ class Simulation {
   void sync_spheres();
   /// Every body one sphere at its centre, sphere i of body i (the point-body kernels apply).
   bool all_point_bodies() const;
-  /// Sets point_bodies_ and alias_spheres_ from the store's shape.
+  /// Sets point_bodies_, alias_spheres_ and finish_behind_pairs_ from the store's shape and order.
   void set_point_bodies();
   /// The spheres as the kernels see them: with alias_spheres_, the world state of sphere i is
   /// read from the columns of body i (it sits at the body's centre), not from the sphere columns.
@@ -155,6 +155,9 @@ class Simulation {
   /// back.
   bool alias_spheres_ = false;
   mutable bool spheres_stale_ = false;
+  /// Point bodies stored in ID order: each body is finished behind the pair loop
+  /// (kernels::compute_pair_forces_then), not in a pass after it.
+  bool finish_behind_pairs_ = false;
   bool scatter_sums_ = false;             ///< sum pair loads by scatter_pair_forces (few touching)
   std::optional<std::uint8_t> material_;  ///< kernels::shared_material, kept from the last rebuild
 };

@@ -121,6 +121,69 @@ void pair_loop(const SphereView& s, const PeriodicBox& box, LawOf law_of, double
   });
 }
 
+/// Pair blocks between finishing the spheres they complete: 4,096 pairs, whose results (128 KB)
+/// are still in L2 when the gather reads them (16 measured ~1% faster than 4 at 10^4 and 10^6).
+constexpr std::size_t blocks_per_finish = 16;
+
+/// The pair loop of compute_pair_forces_then: each thread's share of the blocks, then behind it
+/// the spheres that share completes; the spheres that also have pairs in an earlier share after
+/// the barrier.
+template <class LawOf>
+void pair_loop_then(const SphereView& s, const PeriodicBox& box, LawOf law_of, double dt,
+                    const PairState& st, const std::uint32_t* offsets, const std::uint32_t* entries,
+                    SphereRangeTask finish) {
+  const std::size_t n = st.n, blocks = pair_block_count(n);
+  // Spheres below done(p) have all their pairs in [0, p).
+  const auto done = [&](std::size_t p) { return p < n ? std::size_t{st.pairs[p].a} : s.n; };
+  const auto first_pair = [&](std::size_t i) {
+    return offsets[i] < offsets[i + 1] ? std::size_t{entries[offsets[i]] >> 1} : n;
+  };
+  const auto share = [&](std::size_t first, std::size_t end, std::vector<IndexRange>& later) {
+    const std::size_t p_begin = std::min(first * pair_block, n);
+    std::size_t next = first == 0 ? 0 : done(p_begin);  // the first sphere not yet finished
+    for (std::size_t blk = first; blk < end;) {
+      const std::size_t stop = std::min(blk + blocks_per_finish, end);
+      pair_blocks(s, box, law_of, dt, st, blk, stop);
+      blk = stop;
+      const std::size_t ready = stop == blocks ? s.n : done(stop * pair_block);
+      if (p_begin == 0) {
+        finish(next, ready);
+      } else {
+        for (std::size_t i = next; i < ready;) {  // alternate runs: finished now, and later
+          const bool now = first_pair(i) >= p_begin;
+          std::size_t j = i + 1;
+          while (j < ready && (first_pair(j) >= p_begin) == now) ++j;
+          if (now)
+            finish(i, j);
+          else if (!later.empty() && later.back().end == i)
+            later.back().end = j;
+          else
+            later.push_back({i, j});
+          i = j;
+        }
+      }
+      next = ready;
+    }
+  };
+  if (blocks == 0) {
+    finish(0, s.n);
+    return;
+  }
+  if (runs_inline()) {
+    std::vector<IndexRange> none;
+    share(0, blocks, none);
+    return;
+  }
+#pragma omp parallel
+  {
+    std::vector<IndexRange> later;
+    const IndexRange c = static_chunk(blocks);
+    share(c.begin, c.end, later);
+#pragma omp barrier
+    for (const IndexRange r : later) finish(r.begin, r.end);
+  }
+}
+
 }  // namespace
 
 std::optional<std::uint8_t> shared_material(const SphereView& s) {
@@ -143,6 +206,25 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
           return laws(s.material[a], s.material[b]);
         },
         dt, st);
+  }
+}
+
+void compute_pair_forces_then(const SphereView& s, const PeriodicBox& box,
+                              const ContactLawTable& laws, double dt, PairState& st,
+                              std::optional<std::uint8_t> material, const std::uint32_t* offsets,
+                              const std::uint32_t* entries, SphereRangeTask finish) {
+  if (material) {
+    const ContactLaw law = laws(*material, *material);
+    pair_loop_then(
+        s, box, [law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st,
+        offsets, entries, finish);
+  } else {
+    pair_loop_then(
+        s, box,
+        [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
+          return laws(s.material[a], s.material[b]);
+        },
+        dt, st, offsets, entries, finish);
   }
 }
 

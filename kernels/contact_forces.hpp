@@ -58,6 +58,34 @@ void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const Cont
 void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
                          double dt, PairState& state);
 
+/// A task over the spheres [begin, end), referenced, not owned (the callable must outlive it).
+class SphereRangeTask {
+ public:
+  template <class F>
+  SphereRangeTask(const F& f)  // NOLINT(google-explicit-constructor): a reference, like a lambda
+      : callable_(&f), call_([](const void* c, std::size_t b, std::size_t e) {
+          (*static_cast<const F*>(c))(b, e);
+        }) {}
+  void operator()(std::size_t begin, std::size_t end) const { call_(callable_, begin, end); }
+
+ private:
+  const void* callable_;
+  void (*call_)(const void*, std::size_t, std::size_t);
+};
+
+/// compute_pair_forces, with `finish(begin, end)` run behind it for the spheres all of whose pairs
+/// are evaluated, while their results are still in cache. The list is sorted by (a, b), a < b, so
+/// once pairs [0, P) are done every sphere below pairs[P].a has all its pairs. On several threads a
+/// sphere with a pair in an earlier thread's share is finished after a barrier at the end of the
+/// loop. Every sphere is finished once, after all its pairs and before any other pair reads it, so
+/// `finish` may update the sphere's own state (the second half-kick). `offsets`/`entries`: the
+/// pairs of each sphere in increasing partner ID (the gather's), the first of which is its
+/// lowest-numbered pair.
+void compute_pair_forces_then(const SphereView& s, const PeriodicBox& box,
+                              const ContactLawTable& laws, double dt, PairState& state,
+                              std::optional<std::uint8_t> material, const std::uint32_t* offsets,
+                              const std::uint32_t* entries, SphereRangeTask finish);
+
 /// Spring energy sum 1/2 k xi^2 + 1/2 k_s eta^2 and the largest overlap of the touching pairs
 /// (diagnostics; serial, deterministic).
 struct ContactEnergy {

@@ -3,6 +3,7 @@
 // Checked against the general path, which a store that is not all point bodies takes.
 #include <omp.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <vector>
 
@@ -21,12 +22,25 @@ struct Run {
 
 /// A hex2d lattice of 400 discs, periodic along x only, stepped for `steps`. With `far_dimer` the
 /// store also holds a dimer at rest 0.2 mm above the lattice, out of everyone's reach: the store
-/// is then not all point bodies, so the steps sync and read the sphere columns.
-Run run_lattice(Hex2dVariant kind, bool far_dimer, int threads, std::uint64_t steps) {
+/// is then not all point bodies, so the steps sync and read the sphere columns. With
+/// `wall_and_newmark` the lattice's bottom row presses into a plane wall, and the steps take the
+/// Newmark scheme.
+Run run_lattice(Hex2dVariant kind, bool far_dimer, int threads, std::uint64_t steps,
+                bool wall_and_newmark = false) {
   omp_set_num_threads(threads);
   Hex2dProblem h = build_hex2d(kind, 400, 5);
   h.setup.box.period_y = 0.0;
   const std::size_t n = h.particles.body_count();
+  if (wall_and_newmark) {
+    const auto lowest = std::min_element(h.particles.y.begin(), h.particles.y.end());
+    const double r = h.particles.radius[static_cast<std::size_t>(lowest - h.particles.y.begin())];
+    kernels::PlaneWall floor;
+    floor.py = *lowest - 0.9 * r;  // the bottom row overlaps it by a tenth of a radius
+    floor.material = h.particles.material[0];
+    h.setup.walls.push_back(floor);
+    h.setup.integrator = kernels::Integrator::newmark_explicit;
+    h.setup.gy = -2e4;  // [m/s^2], to keep the lattice on the wall
+  }
   if (far_dimer)
     h.particles.add_body(ClusterTemplate::dimer(0.8), 4e-6, 1700.0, h.particles.material[0], 1e-4,
                          5e-4, 0.3);
@@ -40,7 +54,8 @@ Run run_lattice(Hex2dVariant kind, bool far_dimer, int threads, std::uint64_t st
           lattice(p.vy), lattice(p.omega), sim.diagnostics(), sim.rebuild_count()};
 }
 
-void check_same(const Run& a, const Run& b) {
+/// `energies`: whether the energies can be compared (not when gravity moves the dimer).
+void check_same(const Run& a, const Run& b, bool energies = true) {
   CHECK(a.x == b.x);
   CHECK(a.y == b.y);
   CHECK(a.theta == b.theta);
@@ -48,9 +63,12 @@ void check_same(const Run& a, const Run& b) {
   CHECK(a.vy == b.vy);
   CHECK(a.omega == b.omega);
   CHECK(a.rebuilds == b.rebuilds);
-  CHECK(a.d.kinetic_energy == b.d.kinetic_energy);  // the dimer at rest adds an exact 0
-  CHECK(a.d.elastic_energy == b.d.elastic_energy);
+  if (energies) {
+    CHECK(a.d.kinetic_energy == b.d.kinetic_energy);  // the dimer at rest adds an exact 0
+    CHECK(a.d.elastic_energy == b.d.elastic_energy);
+  }
   CHECK(a.d.pair_contacts == b.d.pair_contacts);
+  CHECK(a.d.boundary_contacts == b.d.boundary_contacts);
 }
 
 }  // namespace
@@ -63,6 +81,18 @@ TEST_CASE("point bodies stepped on their body columns follow the general path bi
     REQUIRE(general.d.pair_contacts > 0);
     check_same(run_lattice(kind, false, 1, 3000), general);
     check_same(run_lattice(kind, false, 2, 3000), general);
+  }
+  omp_set_num_threads(1);
+}
+
+TEST_CASE("point bodies against a wall under the Newmark scheme follow the general path",
+          "[simulation][determinism]") {
+  const Run general = run_lattice(Hex2dVariant::dense, true, 1, 2000, true);
+  REQUIRE(general.d.boundary_contacts > 0);
+  REQUIRE(general.d.pair_contacts > 0);
+  for (const int threads : {1, 2}) {
+    CAPTURE(threads);
+    check_same(run_lattice(Hex2dVariant::dense, false, threads, 2000, true), general, false);
   }
   omp_set_num_threads(1);
 }
