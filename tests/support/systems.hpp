@@ -6,6 +6,7 @@
 
 #include "core/rng.hpp"
 #include "core/simulation.hpp"
+#include "kernels/integrators.hpp"
 
 namespace tonerdem::testing {
 
@@ -82,6 +83,41 @@ inline ParticleStore random_spheres(int n, double lx, double ly, std::uint64_t s
                r.uniform(0.0, 6.3));
   }
   return p;
+}
+
+/// random_spheres with normal random velocities (unit scale) and spins (1e5 rad/s scale), the
+/// sphere columns synced: a state for the pair kernels.
+inline ParticleStore random_moving_spheres(int n, double lx, double ly, std::uint64_t seed,
+                                           bool clusters) {
+  ParticleStore p = random_spheres(n, lx, ly, seed, clusters);
+  for (std::size_t b = 0; b < p.body_count(); ++b) {
+    CounterRng r(seed, b, RngPurpose::velocity);
+    p.vx[b] = r.normal();
+    p.vy[b] = r.normal();
+    p.omega[b] = 1e5 * r.normal();
+  }
+  kernels::sync_spheres(p.bodies(), p.kinematics());
+  return p;
+}
+
+/// A contact store holding the pairs of p listed with a 1 um skin, without history.
+inline ContactStore listed_contacts(const ParticleStore& p, const kernels::PeriodicBox& box) {
+  std::vector<kernels::SpherePair> pairs;
+  kernels::NeighborScratch scratch;
+  kernels::find_pairs(p.spheres(), box, 1e-6, scratch, pairs);
+  ContactStore contacts;
+  contacts.adopt_pairs(std::move(pairs), p.sphere_total());
+  return contacts;
+}
+
+/// A frictional toner-toner law without adhesion, for the kernel tests.
+inline ContactLaws frictional_toner_laws() {
+  ContactLaws laws;
+  laws.set_law(
+      toner, toner,
+      {.k = 600.0, .gamma = 1e-5, .k_s = 170.0, .gamma_s = 5e-6, .mu_s = 0.3, .mu_d = 0.25}, 1e-13,
+      "test");
+  return laws;
 }
 
 /// Total linear momentum and angular momentum about the origin (orbital + spin).

@@ -10,7 +10,6 @@
 #include "core/contact_laws.hpp"
 #include "core/contact_store.hpp"
 #include "core/particle_store.hpp"
-#include "core/rng.hpp"
 #include "kernels/contact_forces.hpp"
 #include "kernels/integrators.hpp"
 #include "support/systems.hpp"
@@ -25,39 +24,19 @@ struct Loads {
   kernels::SphereForces view() { return {fx.data(), fy.data(), torque.data()}; }
 };
 
-ContactStore contacts_of(const ParticleStore& p, const kernels::PeriodicBox& box) {
-  std::vector<kernels::SpherePair> pairs;
-  kernels::NeighborScratch scratch;
-  kernels::find_pairs(p.spheres(), box, 1e-6, scratch, pairs);
-  ContactStore contacts;
-  contacts.adopt_pairs(std::move(pairs), p.sphere_total());
-  return contacts;
-}
-
 }  // namespace
 
 TEST_CASE("spheres finished behind the pair loop see their final pair loads, once each",
           "[kernels]") {
   // Random placement in a periodic box: a sphere's pairs lie anywhere in the list, so on several
   // threads many spheres have pairs in more than one thread's share.
-  ParticleStore p = testing::random_spheres(3000, 300e-6, 300e-6, 11, true);
-  for (std::size_t b = 0; b < p.body_count(); ++b) {
-    CounterRng r(11, b, RngPurpose::velocity);
-    p.vx[b] = r.normal();
-    p.vy[b] = r.normal();
-    p.omega[b] = 1e5 * r.normal();
-  }
-  kernels::sync_spheres(p.bodies(), p.kinematics());
+  ParticleStore p = testing::random_moving_spheres(3000, 300e-6, 300e-6, 11, true);
   const kernels::PeriodicBox box{0.0, 0.0, 300e-6, 300e-6};
-  ContactLaws laws;
-  laws.set_law(
-      toner, toner,
-      {.k = 600.0, .gamma = 1e-5, .k_s = 170.0, .gamma_s = 5e-6, .mu_s = 0.3, .mu_d = 0.25}, 1e-13,
-      "test");
+  const ContactLaws laws = testing::frictional_toner_laws();
   const std::size_t n = p.sphere_total();
 
   // The reference: the whole loop, then the gather.
-  ContactStore reference = contacts_of(p, box);
+  ContactStore reference = testing::listed_contacts(p, box);
   kernels::PairState ref = reference.pair_state();
   kernels::compute_pair_forces(p.spheres(), box, laws.view(), 2e-9, ref);
   REQUIRE(kernels::pair_block_count(ref.n) > 64);  // several finishes per share on 4 threads
@@ -68,7 +47,7 @@ TEST_CASE("spheres finished behind the pair loop see their final pair loads, onc
   const int threads = GENERATE(1, 2, 3, 4);
   CAPTURE(threads);
   ParticleStore q = p;
-  ContactStore contacts = contacts_of(q, box);
+  ContactStore contacts = testing::listed_contacts(q, box);
   kernels::PairState st = contacts.pair_state();
   const std::uint32_t *offsets = contacts.incidence_offsets(),
                       *entries = contacts.incidence_entries();

@@ -12,7 +12,6 @@
 #include "core/particle_store.hpp"
 #include "core/rng.hpp"
 #include "kernels/contact_forces.hpp"
-#include "kernels/integrators.hpp"
 #include "support/systems.hpp"
 
 using namespace tonerdem;
@@ -61,16 +60,9 @@ TEST_CASE("the blocked pair loop gives the pair-by-pair contact law bit for bit"
   const bool two_materials = GENERATE(false, true);
   const int threads = GENERATE(1, 2);
   CAPTURE(two_materials, threads);
-  ParticleStore p = testing::random_spheres(1500, 240e-6, 240e-6, 11, true);
-  for (std::size_t b = 0; b < p.body_count(); ++b) {
-    CounterRng r(11, b, RngPurpose::velocity);
-    p.vx[b] = r.normal();
-    p.vy[b] = r.normal();
-    p.omega[b] = 1e5 * r.normal();
-  }
+  ParticleStore p = testing::random_moving_spheres(1500, 240e-6, 240e-6, 11, true);
   if (two_materials)
     for (std::size_t i = 0; i < p.sphere_total(); i += 3) p.material[i] = wall;
-  kernels::sync_spheres(p.bodies(), p.kinematics());
   const kernels::PeriodicBox box{0.0, 0.0, 240e-6, 240e-6};
   std::vector<kernels::SpherePair> pairs;
   kernels::NeighborScratch scratch;

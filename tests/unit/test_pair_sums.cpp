@@ -9,33 +9,16 @@
 #include "core/contact_laws.hpp"
 #include "core/contact_store.hpp"
 #include "core/particle_store.hpp"
-#include "core/rng.hpp"
 #include "kernels/contact_forces.hpp"
-#include "kernels/integrators.hpp"
 #include "support/systems.hpp"
 
 using namespace tonerdem;
 
 TEST_CASE("scattering pair loads gives the gather's sums bit for bit", "[kernels]") {
-  ParticleStore p = testing::random_spheres(400, 120e-6, 120e-6, 5, true);  // many overlapping
-  for (std::size_t b = 0; b < p.body_count(); ++b) {
-    CounterRng r(5, b, RngPurpose::velocity);
-    p.vx[b] = r.normal();
-    p.vy[b] = r.normal();
-    p.omega[b] = 1e5 * r.normal();
-  }
-  kernels::sync_spheres(p.bodies(), p.kinematics());
+  ParticleStore p = testing::random_moving_spheres(400, 120e-6, 120e-6, 5, true);  // overlapping
   const kernels::PeriodicBox box{0.0, 0.0, 120e-6, 120e-6};
-  std::vector<kernels::SpherePair> pairs;
-  kernels::NeighborScratch scratch;
-  kernels::find_pairs(p.spheres(), box, 1e-6, scratch, pairs);
-  ContactStore contacts;
-  contacts.adopt_pairs(std::move(pairs), p.sphere_total());
-  ContactLaws laws;
-  laws.set_law(
-      toner, toner,
-      {.k = 600.0, .gamma = 1e-5, .k_s = 170.0, .gamma_s = 5e-6, .mu_s = 0.3, .mu_d = 0.25}, 1e-13,
-      "test");
+  ContactStore contacts = testing::listed_contacts(p, box);
+  const ContactLaws laws = testing::frictional_toner_laws();
   kernels::PairState ps = contacts.pair_state();
   kernels::compute_pair_forces(p.spheres(), box, laws.view(), 2e-9, ps);
   const std::size_t touching = contacts.touching_pairs();
