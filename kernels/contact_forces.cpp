@@ -193,39 +193,37 @@ std::optional<std::uint8_t> shared_material(const SphereView& s) {
   return s.material[0];
 }
 
-void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
-                         double dt, PairState& st, std::optional<std::uint8_t> material) {
+namespace {
+
+/// run(law_of) with law_of(a, b) the law of the material pair: one hoisted law when all spheres
+/// share `material`, the table's lookup otherwise.
+template <class Run>
+void with_law_of(const SphereView& s, const ContactLawTable& laws,
+                 std::optional<std::uint8_t> material, Run run) {
   if (material) {
     const ContactLaw law = laws(*material, *material);
-    pair_loop(
-        s, box, [law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st);
+    run([law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; });
   } else {
-    pair_loop(
-        s, box,
-        [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
-          return laws(s.material[a], s.material[b]);
-        },
-        dt, st);
+    run([&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
+      return laws(s.material[a], s.material[b]);
+    });
   }
+}
+
+}  // namespace
+
+void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,
+                         double dt, PairState& st, std::optional<std::uint8_t> material) {
+  with_law_of(s, laws, material, [&](auto law_of) { pair_loop(s, box, law_of, dt, st); });
 }
 
 void compute_pair_forces_then(const SphereView& s, const PeriodicBox& box,
                               const ContactLawTable& laws, double dt, PairState& st,
                               std::optional<std::uint8_t> material, const std::uint32_t* offsets,
                               const std::uint32_t* entries, SphereRangeTask finish) {
-  if (material) {
-    const ContactLaw law = laws(*material, *material);
-    pair_loop_then(
-        s, box, [law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; }, dt, st,
-        offsets, entries, finish);
-  } else {
-    pair_loop_then(
-        s, box,
-        [&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
-          return laws(s.material[a], s.material[b]);
-        },
-        dt, st, offsets, entries, finish);
-  }
+  with_law_of(s, laws, material, [&](auto law_of) {
+    pair_loop_then(s, box, law_of, dt, st, offsets, entries, finish);
+  });
 }
 
 void compute_pair_forces(const SphereView& s, const PeriodicBox& box, const ContactLawTable& laws,

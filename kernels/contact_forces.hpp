@@ -74,7 +74,8 @@ class SphereRangeTask {
 };
 
 /// compute_pair_forces, with `finish(begin, end)` run behind it for the spheres all of whose pairs
-/// are evaluated, while their results are still in cache. The list is sorted by (a, b), a < b, so
+/// are evaluated, while their results are still in cache. Requires the list sorted by storage
+/// index (a, then b; a < b), as the key-sorted list is when the spheres are stored in ID order:
 /// once pairs [0, P) are done every sphere below pairs[P].a has all its pairs. On several threads a
 /// sphere with a pair in an earlier thread's share is finished after a barrier at the end of the
 /// loop. Every sphere is finished once, after all its pairs and before any other pair reads it, so

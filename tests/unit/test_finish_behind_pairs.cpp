@@ -39,7 +39,9 @@ TEST_CASE("spheres finished behind the pair loop see their final pair loads, onc
   ContactStore reference = testing::listed_contacts(p, box);
   kernels::PairState ref = reference.pair_state();
   kernels::compute_pair_forces(p.spheres(), box, laws.view(), 2e-9, ref);
-  REQUIRE(kernels::pair_block_count(ref.n) > 64);  // several finishes per share on 4 threads
+  // Over 16 blocks (what the loop runs between finishes) in each share of 4 threads: every share
+  // finishes spheres more than once.
+  REQUIRE(kernels::pair_block_count(ref.n) > 4 * 16);
   Loads expected(n);
   kernels::gather_pair_forces(n, reference.incidence_offsets(), reference.incidence_entries(), ref,
                               expected.view());
