@@ -1,6 +1,7 @@
 #include "core/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -29,42 +30,53 @@ Simulation::Simulation(ParticleStore particles, SimulationSetup setup)
   set_point_bodies();
   sync_spheres();
   rebuild();
-  compute_loads(0.0, 0.0, Advance::none);  // a(0); no history increment at the first loads
+  compute_loads(0.0, 0.0, Advance::none, false);  // a(0); no history increment at the first loads
   choose_pair_sums();  // from the first list's touching pairs (rebuild had none to count)
 }
 
-void Simulation::step() {
+void Simulation::step() { advance(false); }
+
+void Simulation::run(std::uint64_t steps) {
+  for (std::uint64_t k = 0; k < steps; ++k) advance(k + 1 < steps);
+}
+
+void Simulation::advance(bool next_first_stage) {
   const bool verlet = setup_.integrator == kernels::Integrator::velocity_verlet;
-  const bool moved = move_and_sync(verlet);
+  // The first stage ran at the end of the previous step when run() asked it to (next_moved_).
+  const bool moved = next_moved_ ? *next_moved_ : move_and_sync(verlet);
+  next_moved_.reset();
   if (moved || needs_rebuild()) rebuild();
   // Loads at the new positions (Verlet, t_{n+1}) or at the current state (Newmark, t_n).
   const double t_loads = verlet ? time() + setup_.dt : time();
   for (kernels::Roller& r : rollers_) r.angle = r.omega * t_loads;
-  compute_loads(t_loads, setup_.dt, verlet ? Advance::verlet_kick : Advance::newmark);
+  compute_loads(t_loads, setup_.dt, verlet ? Advance::verlet_kick : Advance::newmark,
+                next_first_stage);
   ++step_;
 }
 
 bool Simulation::move_and_sync(bool verlet_first_half) {
   // One region: each thread's bodies take Verlet's first half, then their spheres are synced and
   // tested against the skin. A stage reads only what the one before wrote for the same bodies.
+  if (alias_spheres_) spheres_stale_ = true;
+  return kernels::parallel_chunks_any(p_.body_count(), [&](std::size_t begin, std::size_t end) {
+    return move_and_sync_range(verlet_first_half, begin, end);
+  });
+}
+
+bool Simulation::move_and_sync_range(bool verlet_first_half, std::size_t begin, std::size_t end) {
   const kernels::BodyView b = p_.bodies();
   const kernels::SphereKinematics s = p_.kinematics();
   const kernels::PeriodicBox box = setup_.box;
-  const double dt = setup_.dt, limit = displacement_limit(), limit2 = limit * limit;
-  const std::size_t n_spheres = p_.sphere_total();
+  const double limit = displacement_limit(), limit2 = limit * limit;
   const double *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
-  const bool points = point_bodies_, alias = alias_spheres_;
-  if (alias) spheres_stale_ = true;
-  return kernels::parallel_chunks_any(b.n, [&](std::size_t begin, std::size_t end) {
-    if (verlet_first_half) kernels::verlet_kick_drift_range(b, dt, box, begin, end);
-    if (alias) return kernels::moved_beyond(b.x, b.y, x0, y0, box, limit2, begin, end);
-    if (points)
-      kernels::sync_point_spheres_range(b, s, begin, end);
-    else
-      kernels::sync_spheres_range(b, s, begin, end);
-    const kernels::IndexRange own = kernels::spheres_of(b, n_spheres, begin, end);
-    return kernels::moved_beyond(s.x, s.y, x0, y0, box, limit2, own.begin, own.end);
-  });
+  if (verlet_first_half) kernels::verlet_kick_drift_range(b, setup_.dt, box, begin, end);
+  if (alias_spheres_) return kernels::moved_beyond(b.x, b.y, x0, y0, box, limit2, begin, end);
+  if (point_bodies_)
+    kernels::sync_point_spheres_range(b, s, begin, end);
+  else
+    kernels::sync_spheres_range(b, s, begin, end);
+  const kernels::IndexRange own = kernels::spheres_of(b, p_.sphere_total(), begin, end);
+  return kernels::moved_beyond(s.x, s.y, x0, y0, box, limit2, own.begin, own.end);
 }
 
 void Simulation::after_insertion() {
@@ -160,14 +172,16 @@ void Simulation::choose_pair_sums() {
   scatter_sums_ = kernels::scatter_is_cheaper(contacts_.touching_pairs(), contacts_.pair_count());
 }
 
-void Simulation::compute_loads(double t_loads, double history_dt, Advance then) {
+void Simulation::compute_loads(double t_loads, double history_dt, Advance then,
+                               bool next_first_stage) {
   const kernels::SphereView s = sphere_view();
   const kernels::ContactLawTable laws = setup_.laws.view();
   kernels::PairState ps = contacts_.pair_state();
   if (!scatter_sums_) ps.within = ps.within_count = nullptr;  // only the scatter reads them
   // The stages after the pair loop, for a range of bodies and their spheres: the pair loads'
   // sums, the boundary contacts, the reduction to the bodies and, when no field physics follows,
-  // the body's advance. Each reads only what the earlier ones wrote for the same bodies.
+  // the body's advance (and the next step's first stage). Each reads only what the earlier ones
+  // wrote for the same bodies.
   const kernels::BodyView b = p_.bodies();
   const kernels::SphereKinematics k = p_.kinematics();
   const kernels::SphereForces f = p_.sphere_forces();
@@ -180,7 +194,15 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
   const int n_rollers = static_cast<int>(rollers_.size());
   const double gx = setup_.gx, gy = setup_.gy;
   const bool scatter = scatter_sums_, points = point_bodies_;
-  const Advance here = fields_ ? Advance::none : then;
+  // The next step's first stage behind this step's last one, body by body (the same arithmetic as
+  // in a region of its own); the skin tests of the threads' shares combined.
+  std::atomic<bool> moved{false};
+  const bool verlet = setup_.integrator == kernels::Integrator::velocity_verlet;
+  const auto advance_then_next = [&](Advance what, std::size_t begin, std::size_t end) {
+    advance_range(what, begin, end);
+    if (next_first_stage && move_and_sync_range(verlet, begin, end))
+      moved.store(true, std::memory_order_relaxed);
+  };
   const auto finish = [&](std::size_t begin, std::size_t end) {
     const kernels::IndexRange own = kernels::spheres_of(b, s.n, begin, end);
     if (scatter)
@@ -194,7 +216,7 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
       kernels::reduce_point_loads_range(b, f, gx, gy, begin, end);
     else
       kernels::reduce_body_loads_range(b, k, f, gx, gy, begin, end);
-    advance_range(here, begin, end);
+    if (!fields_) advance_then_next(then, begin, end);  // with fields: after the field loads
   };
   if (finish_behind_pairs_ && !scatter) {
     // Body i is sphere i: each is finished behind the pair loop, as soon as all its pairs are.
@@ -204,11 +226,16 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then) 
     kernels::compute_pair_forces(s, setup_.box, laws, history_dt, ps, material_);
     kernels::parallel_chunks(b.n, finish);
   }
-  if (!fields_) return;
-  fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
-  if (then != Advance::none)
-    kernels::parallel_chunks(
-        b.n, [&](std::size_t begin, std::size_t end) { advance_range(then, begin, end); });
+  if (fields_) {
+    fields_->add_loads(p_, contacts_, setup_.box, t_loads, history_dt, step_);
+    if (then != Advance::none || next_first_stage)
+      kernels::parallel_chunks(
+          b.n, [&](std::size_t begin, std::size_t end) { advance_then_next(then, begin, end); });
+  }
+  if (next_first_stage) {
+    next_moved_ = moved.load(std::memory_order_relaxed);
+    if (alias_spheres_) spheres_stale_ = true;
+  }
 }
 
 void Simulation::advance_range(Advance what, std::size_t begin, std::size_t end) {

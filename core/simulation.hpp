@@ -3,7 +3,9 @@
 //   integrate (first half), sync spheres, skin test -> neighbour rebuild if needed -> pair forces
 //   -> pair sums, boundary contacts, body loads [, integrate (second half)] -> field loads ->
 //   [integrate (second half)].
-// The stages grouped by commas share one parallel region (each thread on its own bodies).
+// The stages grouped by commas share one parallel region (each thread on its own bodies). Within
+// run(), each step but the last also takes the next step's first stage (integrate, sync, skin
+// test) into its last region, so that a step opens one region fewer.
 // Results are bitwise independent of thread count, storage order and rebuild frequency
 // (docs/ARCHITECTURE.md, "Determinism").
 #include <cstdint>
@@ -57,7 +59,12 @@ class Simulation {
   /// Validates dt against the stability limit (throws InputError) and evaluates initial loads.
   Simulation(ParticleStore particles, SimulationSetup setup);
 
+  /// One step, and the state is that of the step's end.
   void step();
+  /// `steps` steps: bitwise the same as `steps` calls of step(), but each step but the last runs
+  /// the next one's first stage (Verlet's first half, the sphere sync, the skin test) body by body
+  /// behind its own last stage, without a parallel region of its own.
+  void run(std::uint64_t steps);
   /// Inserts bodies between steps (inflow): `add(store)` appends bodies to the store; the new
   /// bodies start without contact history and feel loads from the next step on.
   template <class Add>
@@ -71,9 +78,6 @@ class Simulation {
   void set_body_acceleration(double gx, double gy) {
     setup_.gx = gx;
     setup_.gy = gy;
-  }
-  void run(std::uint64_t steps) {
-    for (std::uint64_t k = 0; k < steps; ++k) step();
   }
 
   double time() const { return static_cast<double>(step_) * setup_.dt; }
@@ -127,6 +131,12 @@ class Simulation {
   /// Verlet's first half (when asked), the sphere sync (none with alias_spheres_) and the skin
   /// test in one pass: whether a sphere moved more than displacement_limit() since the last build.
   bool move_and_sync(bool verlet_first_half);
+  /// move_and_sync for the bodies [begin, end) and their spheres: whether one of them moved too
+  /// far.
+  bool move_and_sync_range(bool verlet_first_half, std::size_t begin, std::size_t end);
+  /// One step; with next_first_stage, the next step's move_and_sync runs inside its last region
+  /// (its skin test kept in next_moved_).
+  void advance(bool next_first_stage);
   /// The other reasons for a new list: the rebuild interval, a body past the outflow bounds.
   bool needs_rebuild() const;
   double displacement_limit() const;
@@ -137,7 +147,7 @@ class Simulation {
   /// What follows the loads of a step for each body: nothing (the first loads), Verlet's second
   /// half, or the Newmark step.
   enum class Advance { none, verlet_kick, newmark };
-  void compute_loads(double t_loads, double history_dt, Advance then);
+  void compute_loads(double t_loads, double history_dt, Advance then, bool next_first_stage);
   void advance_range(Advance what, std::size_t begin, std::size_t end);
 
   ParticleStore p_;
@@ -158,6 +168,8 @@ class Simulation {
   /// Point bodies stored in ID order: each body is finished behind the pair loop
   /// (kernels::compute_pair_forces_then), not in a pass after it.
   bool finish_behind_pairs_ = false;
+  /// The skin test of the next step's first stage when that ran at the end of the last step.
+  std::optional<bool> next_moved_;
   bool scatter_sums_ = false;             ///< sum pair loads by scatter_pair_forces (few touching)
   std::optional<std::uint8_t> material_;  ///< kernels::shared_material, kept from the last rebuild
 };
