@@ -97,22 +97,20 @@ FieldMap::FieldMap(const FieldMapGrid& grid, std::span<const double> bx, std::sp
   }
 }
 
-FieldSample FieldMap::sample(double x, double y) const {
-  constexpr double kSlack = 1e-9;  // [spacings]
-  const double u_max = static_cast<double>(grid_.nx - 1), v_max = static_cast<double>(grid_.ny - 1);
-  const double u = (x - grid_.x0) * inv_hx_, v = (y - grid_.y0) * inv_hy_;
-  if (!(u >= -kSlack && u <= u_max + kSlack && v >= -kSlack && v <= v_max + kSlack)) return {};
-  const double uc = std::clamp(u, 0.0, u_max), vc = std::clamp(v, 0.0, v_max);
-  const std::size_t i = std::min(static_cast<std::size_t>(uc), grid_.nx - 2);
-  const std::size_t j = std::min(static_cast<std::size_t>(vc), grid_.ny - 2);
-  const Hermite hs(uc - static_cast<double>(i)), ht(vc - static_cast<double>(j));
+namespace {
+
+/// FieldMap::WeighCell in SSE2 pairs (the lanes Bx, By): for each node and each of its four values
+/// (f, fs, ft, fst) a weight that is a product of an s- and a t-basis function; the node's four
+/// terms are summed in that order and added to the running sum, node by node.
+void weigh_cell_pairs(const FieldMap::Node* const (&n)[2][2], double s, double t,
+                      double (&out)[6]) {
+  const Hermite hs(s), ht(t);
   Pair f = {0.0, 0.0}, fs = {0.0, 0.0}, ft = {0.0, 0.0};  // lanes Bx, By
   for (int b = 0; b < 2; ++b) {
     for (int a = 0; a < 2; ++a) {
-      const Node& n =
-          nodes_[(j + static_cast<std::size_t>(b)) * grid_.nx + i + static_cast<std::size_t>(a)];
-      const Pair nf = load_pair(n.f), nfs = load_pair(n.fs), nft = load_pair(n.ft),
-                 nfst = load_pair(n.fst);
+      const FieldMap::Node& node = *n[b][a];
+      const Pair nf = load_pair(node.f), nfs = load_pair(node.fs), nft = load_pair(node.ft),
+                 nfst = load_pair(node.fst);
       // Weights of the node's f, fs, ft, fst in the value, its s- and its t-derivative.
       const Pair w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
                          hs.v1[a] * ht.v1[b]};
@@ -125,9 +123,75 @@ FieldSample FieldMap::sample(double x, double y) const {
       ft += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
     }
   }
+  out[0] = f[0], out[1] = f[1], out[2] = fs[0], out[3] = fs[1], out[4] = ft[0], out[5] = ft[1];
+}
+
+/// The same arithmetic, lane for lane, with f, fs and ft side by side in one AVX-512 vector
+/// (lanes 6, 7 repeat f and are dropped): per node 4 weight products, 4 products and 4 additions
+/// instead of 12, 12 and 12 pairs. The kernels are compiled without FMA contraction, so every
+/// product and sum rounds as in the SSE2 version (test_field_map.cpp checks the bits).
+using Lanes = double __attribute__((vector_size(64)));
+
+[[gnu::target("avx512f")]] void weigh_cell_avx512(const FieldMap::Node* const (&n)[2][2], double s,
+                                                  double t, double (&out)[6]) {
+  const Hermite hs(s), ht(t);
+  // s-weights: value, value, s-derivative, s-derivative, value, value (the lanes of f, fs, ft);
+  // the t-weights alike, with the t-derivative in the lanes of ft.
+  Lanes sum = {};
+  for (int b = 0; b < 2; ++b) {
+    const double tv0 = ht.v0[b][0], td0 = ht.d0[b][0], tv1 = ht.v1[b][0], td1 = ht.d1[b][0];
+    const Lanes t0 = {tv0, tv0, tv0, tv0, td0, td0, tv0, tv0};
+    const Lanes t1 = {tv1, tv1, tv1, tv1, td1, td1, tv1, tv1};
+    for (int a = 0; a < 2; ++a) {
+      const double sv0 = hs.v0[a][0], sd0 = hs.d0[a][0], sv1 = hs.v1[a][0], sd1 = hs.d1[a][0];
+      const Lanes s0 = {sv0, sv0, sd0, sd0, sv0, sv0, sv0, sv0};
+      const Lanes s1 = {sv1, sv1, sd1, sd1, sv1, sv1, sv1, sv1};
+      const FieldMap::Node& nd = *n[b][a];
+      const Lanes nf = {nd.f[0], nd.f[1], nd.f[0], nd.f[1], nd.f[0], nd.f[1], nd.f[0], nd.f[1]};
+      const Lanes nfs = {nd.fs[0], nd.fs[1], nd.fs[0], nd.fs[1],
+                         nd.fs[0], nd.fs[1], nd.fs[0], nd.fs[1]};
+      const Lanes nft = {nd.ft[0], nd.ft[1], nd.ft[0], nd.ft[1],
+                         nd.ft[0], nd.ft[1], nd.ft[0], nd.ft[1]};
+      const Lanes nfst = {nd.fst[0], nd.fst[1], nd.fst[0], nd.fst[1],
+                          nd.fst[0], nd.fst[1], nd.fst[0], nd.fst[1]};
+      sum += s0 * t0 * nf + s1 * t0 * nfs + s0 * t1 * nft + s1 * t1 * nfst;
+    }
+  }
+  for (int k = 0; k < 6; ++k) out[k] = sum[k];
+}
+
+/// The AVX-512 version where the CPU runs it (chosen in plain code: see contact_forces.cpp).
+FieldMap::WeighCell weigh_cell_for_this_cpu() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") ? weigh_cell_avx512 : weigh_cell_pairs;
+}
+
+}  // namespace
+
+FieldSample FieldMap::sample(double x, double y) const {
+  static const WeighCell widest = weigh_cell_for_this_cpu();
+  return sample_using(widest, x, y);
+}
+
+FieldSample FieldMap::sample_baseline(double x, double y) const {
+  return sample_using(weigh_cell_pairs, x, y);
+}
+
+FieldSample FieldMap::sample_using(WeighCell weigh_cell, double x, double y) const {
+  constexpr double kSlack = 1e-9;  // [spacings]
+  const double u_max = static_cast<double>(grid_.nx - 1), v_max = static_cast<double>(grid_.ny - 1);
+  const double u = (x - grid_.x0) * inv_hx_, v = (y - grid_.y0) * inv_hy_;
+  if (!(u >= -kSlack && u <= u_max + kSlack && v >= -kSlack && v <= v_max + kSlack)) return {};
+  const double uc = std::clamp(u, 0.0, u_max), vc = std::clamp(v, 0.0, v_max);
+  const std::size_t i = std::min(static_cast<std::size_t>(uc), grid_.nx - 2);
+  const std::size_t j = std::min(static_cast<std::size_t>(vc), grid_.ny - 2);
+  const Node* row = &nodes_[j * grid_.nx + i];
+  const Node* const cell[2][2] = {{row, row + 1}, {row + grid_.nx, row + grid_.nx + 1}};
+  double c[6];
+  weigh_cell(cell, uc - static_cast<double>(i), vc - static_cast<double>(j), c);
   FieldSample out;
-  out.b = {f[0], f[1]};
-  out.grad = {fs[0] * inv_hx_, ft[0] * inv_hy_, fs[1] * inv_hx_, ft[1] * inv_hy_, 0.0};
+  out.b = {c[0], c[1]};
+  out.grad = {c[2] * inv_hx_, c[4] * inv_hy_, c[3] * inv_hx_, c[5] * inv_hy_, 0.0};
   out.inside = true;
   return out;
 }

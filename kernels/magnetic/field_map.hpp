@@ -61,20 +61,31 @@ class FieldMap {
 
   /// B and grad B of the interpolant at (x, y) [m]. Inside means within the closed rectangle of
   /// the nodes, widened by 1e-9 spacings to absorb rounding of coordinates on the edge.
+  /// Evaluated with AVX-512 where the CPU has it; the same bits as sample_baseline().
   [[nodiscard]] FieldSample sample(double x, double y) const;
+  /// sample() with the x86-64 baseline's code (SSE2) on any CPU: the reference that the wider
+  /// version must equal bit for bit.
+  [[nodiscard]] FieldSample sample_baseline(double x, double y) const;
 
   [[nodiscard]] const FieldMapGrid& grid() const { return grid_; }
   /// The node value B at node (i, j) [T], i < nx, j < ny (unchecked).
   [[nodiscard]] Vec2 node_b(std::size_t i, std::size_t j) const;
 
- private:
-  /// Per node: value and derivatives in index units (h dF/dx, h dF/dy, hx hy d2F/dxdy), for
-  /// component 0 (Bx) and 1 (By): 64 bytes, all a query needs from the node, aligned to one cache
-  /// line (a query reads two pairs of adjacent nodes: two lines each instead of three).
+  /// Per node (public for the ISA versions of the interpolation): value and derivatives in index
+  /// units (h dF/dx, h dF/dy, hx hy d2F/dxdy), for component 0 (Bx) and 1 (By): 64 bytes, all a
+  /// query needs from the node, aligned to one cache line (a query reads two pairs of adjacent
+  /// nodes: two lines each instead of three).
   struct alignas(64) Node {
     double f[2], fs[2], ft[2], fst[2];
   };
   static_assert(sizeof(Node) == 64);
+  /// The cell of nodes n[row][column] weighed at the fractions (s, t) of the cell:
+  /// out = {Bx, By, dBx/ds, dBy/ds, dBx/dt, dBy/dt} (index units).
+  using WeighCell = void (*)(const Node* const (&n)[2][2], double s, double t, double (&out)[6]);
+
+ private:
+  [[nodiscard]] FieldSample sample_using(WeighCell weigh_cell, double x, double y) const;
+
   FieldMapGrid grid_;
   double inv_hx_ = 0.0, inv_hy_ = 0.0;
   std::vector<Node> nodes_;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -411,4 +412,32 @@ TEST_CASE("CSV field maps load in any row order; malformed files are InputErrors
   }
   CHECK_THROWS_WITH(tonerdem::load_field_map_csv(dir.file("absent.csv")),
                     Contains("absent.csv") && Contains("does not exist"));
+}
+
+TEST_CASE("the widest version of the sample gives the baseline's bits", "[fieldmap]") {
+  // sample() takes AVX-512 where the CPU has it; every product and sum must round as in the SSE2
+  // baseline. Random points, and points on the node lines and the edges (fractions 0 and 1, where
+  // basis values are -0).
+  const FieldMapGrid g{1e-3, -5e-4, 2e-4, 3e-4, 7, 5};
+  const FieldMap map = tabulate_field_map(g, [](Vec2 p) {
+    return Vec2{std::sin(3e3 * p.x) * std::cos(2e3 * p.y), std::exp(1e3 * (p.x - p.y))};
+  });
+  std::vector<Vec2> points = random_points(g, 2000, g.y0);
+  for (std::size_t i = 0; i < g.nx; ++i)
+    for (std::size_t j = 0; j < g.ny; ++j)
+      points.push_back(
+          {g.x0 + static_cast<double>(i) * g.hx, g.y0 + static_cast<double>(j) * g.hy});
+  const auto bits = [](const FieldSample& s) {
+    return std::array<std::uint64_t, 6>{
+        std::bit_cast<std::uint64_t>(s.b.x),     std::bit_cast<std::uint64_t>(s.b.y),
+        std::bit_cast<std::uint64_t>(s.grad.xx), std::bit_cast<std::uint64_t>(s.grad.xy),
+        std::bit_cast<std::uint64_t>(s.grad.yx), std::bit_cast<std::uint64_t>(s.grad.yy)};
+  };
+  int differ = 0;
+  for (const Vec2 p : points) {
+    const FieldSample wide = map.sample(p.x, p.y), base = map.sample_baseline(p.x, p.y);
+    REQUIRE(wide.inside == base.inside);
+    differ += bits(wide) != bits(base);
+  }
+  CHECK(differ == 0);
 }
