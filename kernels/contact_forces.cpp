@@ -391,11 +391,13 @@ void add_boundary_forces_range(SphereView s, const PlaneWall* walls, int n_walls
         const double d2 = dx * dx + dy * dy;
         // A smooth roller farther than its reach by a millionth of the distance: out of reach
         // without the square root (the margin is ~10^9 times the rounding of the test below).
-        const double far = s.radius[i] + rl.radius + laws(s.material[i], rl.material).reach();
-        if (rl.profile_n == 0 && d2 > far * far * (1.0 + 1e-6)) {
-          st.eta[h] = 0.0;
-          st.touching[h] = 0;
-          continue;
+        if (rl.profile_n == 0) {
+          const double far = s.radius[i] + rl.radius + laws(s.material[i], rl.material).reach();
+          if (d2 > far * far * (1.0 + 1e-6)) {
+            st.eta[h] = 0.0;
+            st.touching[h] = 0;
+            continue;
+          }
         }
         r = std::sqrt(d2);
         surface =
