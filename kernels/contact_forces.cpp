@@ -3,21 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "kernels/parallel.hpp"
 
 namespace tonerdem::kernels {
 
 namespace {
-
-// pair_block (contact_forces.hpp): a block's geometry (~9 KB) stays in L1.
-
-/// The touching pairs of one block: their index and geometry, filled by the distance pass.
-struct TouchingBlock {
-  std::uint32_t n = 0;
-  std::uint32_t k[pair_block];
-  double dx[pair_block], dy[pair_block], r[pair_block], inv_r[pair_block];
-};
 
 /// r = sqrt(r2) in place and inv_r = 1/r: the loop that each ISA version below compiles for its
 /// vector width. The divider's throughput per element grows with the width. Square root and
@@ -60,9 +52,16 @@ void root_and_inverse(double* r, double* inv_r, std::uint32_t n) {
   version(r, inv_r, n);
 }
 
+/// The law of every pair when all spheres share one material.
+struct OneLaw {
+  ContactLaw law;
+  const ContactLaw& operator()(std::uint32_t, std::uint32_t) const { return law; }
+};
+
 /// Blocks [first, end) of the pair list, each in three passes: distances (resets the pairs out of
 /// reach and compacts those within it), r and 1/r of the compacted pairs (independent iterations,
-/// which vectorise: the divider's latency no longer stalls each pair), then the contact law. The
+/// which vectorise: the divider's latency no longer stalls each pair), then the contact law (in
+/// AVX-512 vectors where the CPU has them and all spheres share one law: pair_law_pass.hpp). The
 /// arithmetic of each pair is that of one pass; only the order of evaluation differs.
 /// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one). The
 /// arguments are by value, so that the loops keep them in registers across the stores (a one-byte
@@ -83,6 +82,8 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
       st.touching[k] = within;
       if (!within) st.eta[k] = 0.0;
       t.k[t.n] = static_cast<std::uint32_t>(k);
+      t.a[t.n] = a;
+      t.b[t.n] = b;
       t.dx[t.n] = dx;
       t.dy[t.n] = dy;
       t.r[t.n] = r2;
@@ -93,21 +94,12 @@ void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairSta
       st.within_count[blk] = t.n;
     }
     root_and_inverse(t.r, t.inv_r, t.n);
-    for (std::uint32_t j = 0; j < t.n; ++j) {
-      const std::uint32_t k = t.k[j], a = st.pairs[k].a, b = st.pairs[k].b;
-      const ContactLaw& law = law_of(a, b);
-      const double r = t.r[j], nx = t.dx[j] * t.inv_r[j], ny = t.dy[j] * t.inv_r[j];  // a to b
-      const double xi = s.radius[a] + s.radius[b] - r;
-      const double dvx = s.vx[b] - s.vx[a], dvy = s.vy[b] - s.vy[a];
-      const double v_n = dvx * nx + dvy * ny;
-      // Lever arms to the contact point, the middle of the overlap: l_a + l_b = r (eq. 3.21).
-      const double l_a = s.radius[a] - 0.5 * xi, l_b = s.radius[b] - 0.5 * xi;
-      const double v_s = -dvx * ny + dvy * nx - (s.omega[a] * l_a + s.omega[b] * l_b);
-      const double r_star = s.radius[a] * s.radius[b] / (s.radius[a] + s.radius[b]);
-      const ContactForce f = contact_force(law, xi, r, r_star, v_n, v_s, dt, st.eta[k]);
-      // Force on b: f_n n + f_s s; on a the opposite. Torques: (l_a n) x F_a, (-l_b n) x F_b.
-      st.result[k] = {-(f.f_n * nx - f.f_s * ny), -(f.f_n * ny + f.f_s * nx), -l_a * f.f_s,
-                      -l_b * f.f_s};
+    if constexpr (std::is_same_v<LawOf, OneLaw>) {
+      static const TouchingLawPass widest = touching_law_pass_for_this_cpu();
+      widest(law_of.law, s, dt, t, st.eta, st.result);
+    } else {
+      for (std::uint32_t j = 0; j < t.n; ++j)
+        evaluate_touching_pair(law_of(t.a[j], t.b[j]), s, dt, t, j, st.eta, st.result);
     }
   }
 }
@@ -201,8 +193,7 @@ template <class Run>
 void with_law_of(const SphereView& s, const ContactLawTable& laws,
                  std::optional<std::uint8_t> material, Run run) {
   if (material) {
-    const ContactLaw law = laws(*material, *material);
-    run([law](std::uint32_t, std::uint32_t) -> const ContactLaw& { return law; });
+    run(OneLaw{laws(*material, *material)});
   } else {
     run([&](std::uint32_t a, std::uint32_t b) -> const ContactLaw& {
       return laws(s.material[a], s.material[b]);

@@ -9,6 +9,7 @@
 
 #include "kernels/contact_law.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/pair_law_pass.hpp"
 #include "kernels/views.hpp"
 
 namespace tonerdem::kernels {
@@ -21,16 +22,6 @@ struct ContactLawTable {
     return laws[ma * n_materials + mb];
   }
 };
-
-/// Loads of one pair on side a (side b gets -f); one record so the gather reads one cache line.
-struct PairResult {
-  double fx = 0.0, fy = 0.0;              ///< force on a [N]
-  double torque_a = 0.0, torque_b = 0.0;  ///< [N m]
-};
-
-/// Pairs per block of the pair loop (compute_pair_forces), and the blocks of a list of n pairs.
-inline constexpr std::size_t pair_block = 256;
-constexpr std::size_t pair_block_count(std::size_t n) { return (n + pair_block - 1) / pair_block; }
 
 /// Per-pair state and results, parallel to the pair list.
 struct PairState {

@@ -120,6 +120,20 @@ inline ContactLaws frictional_toner_laws() {
   return laws;
 }
 
+/// The same law with Hamaker adhesion of the surface model and a 0.5 um pull-off distance.
+inline kernels::ContactLaw adhesive_toner_law() {
+  return {.k = 600.0,
+          .gamma = 1e-5,
+          .k_s = 170.0,
+          .gamma_s = 5e-6,
+          .mu_s = 0.3,
+          .mu_d = 0.25,
+          .adhesion = kernels::AdhesionModel::surface,
+          .hamaker = 1e-19,
+          .z0 = 4e-10,
+          .pull_off = 0.5e-6};
+}
+
 /// Total linear momentum and angular momentum about the origin (orbital + spin).
 struct Momenta {
   double px = 0, py = 0, lz = 0, scale_p = 0, scale_l = 0;

@@ -73,16 +73,7 @@ TEST_CASE("the blocked pair loop gives the pair-by-pair contact law bit for bit"
   REQUIRE(contacts.pair_count() > 8 * 256);  // many blocks of the loop
 
   ContactLaws laws;
-  const kernels::ContactLaw adhesive{.k = 600.0,
-                                     .gamma = 1e-5,
-                                     .k_s = 170.0,
-                                     .gamma_s = 5e-6,
-                                     .mu_s = 0.3,
-                                     .mu_d = 0.25,
-                                     .adhesion = kernels::AdhesionModel::surface,
-                                     .hamaker = 1e-19,
-                                     .z0 = 4e-10,
-                                     .pull_off = 0.5e-6};
+  const kernels::ContactLaw adhesive = testing::adhesive_toner_law();
   kernels::ContactLaw stiff = adhesive;
   stiff.k = 2000.0;
   stiff.mu_s = 0.05;  // slides often

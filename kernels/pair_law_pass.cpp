@@ -1,0 +1,168 @@
+#include "kernels/pair_law_pass.hpp"
+
+#include <immintrin.h>
+
+namespace tonerdem::kernels {
+
+void touching_law_pass_baseline(const ContactLaw& law, const SphereView& s, double dt,
+                                const TouchingBlock& t, double* __restrict eta,
+                                PairResult* __restrict result) {
+  for (std::uint32_t j = 0; j < t.n; ++j) evaluate_touching_pair(law, s, dt, t, j, eta, result);
+}
+
+namespace {
+
+// The AVX-512 pass: contact_force (contact_law.hpp) and evaluate_touching_pair, eight pairs per
+// vector, each operation in the scalar order; branches become masks, except the uniform ones
+// (the adhesion model) and the friction cap's, taken only when a lane slides.
+
+// GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
+// with itself, which -Wmaybe-uninitialized reports where they are inlined.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+#define TONERDEM_AVX512 [[gnu::target("avx512f"), gnu::always_inline]] inline
+
+TONERDEM_AVX512 __m512d negate(__m512d v) {
+  return _mm512_castsi512_pd(
+      _mm512_xor_si512(_mm512_castpd_si512(v), _mm512_set1_epi64(INT64_MIN)));
+}
+TONERDEM_AVX512 __m512d magnitude(__m512d v) {
+  return _mm512_castsi512_pd(
+      _mm512_and_si512(_mm512_castpd_si512(v), _mm512_set1_epi64(INT64_MAX)));
+}
+
+/// base[index[0]], ..., base[index[7]] by scalar loads (cheaper than a gather instruction).
+TONERDEM_AVX512 __m512d load8(const double* base, const std::uint32_t* index) {
+  const __m128d l0 = _mm_loadh_pd(_mm_load_sd(base + index[0]), base + index[1]);
+  const __m128d l1 = _mm_loadh_pd(_mm_load_sd(base + index[2]), base + index[3]);
+  const __m128d l2 = _mm_loadh_pd(_mm_load_sd(base + index[4]), base + index[5]);
+  const __m128d l3 = _mm_loadh_pd(_mm_load_sd(base + index[6]), base + index[7]);
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(l0), l1, 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(l2), l3, 1);
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+}
+
+/// base[index[l]] = v[l] for the eight lanes l, by scalar stores.
+TONERDEM_AVX512 void store8(double* base, const std::uint32_t* index, __m512d v) {
+  alignas(64) double lane[8];
+  _mm512_store_pd(lane, v);
+  for (int l = 0; l < 8; ++l) base[index[l]] = lane[l];
+}
+
+/// adhesion_force for eight pairs (gap = -xi).
+TONERDEM_AVX512 __m512d adhesion_forces(const ContactLaw& law, __m512d xi, __m512d r,
+                                        __m512d r_star) {
+  if (law.adhesion == AdhesionModel::none) return _mm512_setzero_pd();
+  const __m512d gap = negate(xi);
+  // The force where !(gap >= pull_off), as the scalar test reads (NaN included).
+  const __mmask8 within = _mm512_cmp_pd_mask(gap, _mm512_set1_pd(law.pull_off), _CMP_NGE_UQ);
+  __m512d d = r;
+  if (law.adhesion == AdhesionModel::surface) {
+    const __m512d z0 = _mm512_set1_pd(law.z0);
+    d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(gap, z0, _CMP_GT_OQ), z0, gap);
+  }
+  const __m512d num = _mm512_mul_pd(_mm512_set1_pd(law.hamaker), r_star);
+  const __m512d den = _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(12.0), d), d);
+  return _mm512_maskz_div_pd(within, num, den);
+}
+
+/// The low and high halves of v as two records.
+TONERDEM_AVX512 void store_pair_of_records(__m512d v, PairResult* low, PairResult* high) {
+  _mm256_storeu_pd(&low->fx, _mm512_castpd512_pd256(v));
+  _mm256_storeu_pd(&high->fx, _mm512_extractf64x4_pd(v, 1));
+}
+
+/// The four loads of pairs j .. j + 7 (one vector each) stored as their eight records.
+TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d tb,
+                                   const std::uint32_t* k, PairResult* result) {
+  // Records 2i and 2i + 1 side by side: [fx fy ta tb] of the even lanes, then of the odd ones.
+  const __m512d xy_even = _mm512_unpacklo_pd(fx, fy), xy_odd = _mm512_unpackhi_pd(fx, fy);
+  const __m512d t_even = _mm512_unpacklo_pd(ta, tb), t_odd = _mm512_unpackhi_pd(ta, tb);
+  // 128-bit lanes: xy of lane l in [l/2], t of lane l in [l/2] (l even; the odd alike).
+  const __m512i low = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
+  const __m512i high = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+  const __m512d r02 = _mm512_permutex2var_pd(xy_even, low, t_even);
+  const __m512d r46 = _mm512_permutex2var_pd(xy_even, high, t_even);
+  const __m512d r13 = _mm512_permutex2var_pd(xy_odd, low, t_odd);
+  const __m512d r57 = _mm512_permutex2var_pd(xy_odd, high, t_odd);
+  store_pair_of_records(r02, result + k[0], result + k[2]);
+  store_pair_of_records(r13, result + k[1], result + k[3]);
+  store_pair_of_records(r46, result + k[4], result + k[6]);
+  store_pair_of_records(r57, result + k[5], result + k[7]);
+}
+
+[[gnu::target("avx512f")]] void touching_law_pass_avx512(const ContactLaw& law, const SphereView& s,
+                                                         double dt, const TouchingBlock& t,
+                                                         double* __restrict eta,
+                                                         PairResult* __restrict result) {
+  static_assert(sizeof(PairResult) == 32);  // store_results writes records of four doubles
+  const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
+  const __m512d k_n = _mm512_set1_pd(law.k), gamma = _mm512_set1_pd(law.gamma);
+  const __m512d minus_k_s = _mm512_set1_pd(-law.k_s), gamma_s = _mm512_set1_pd(law.gamma_s);
+  const __m512d mu_s = _mm512_set1_pd(law.mu_s), mu_d = _mm512_set1_pd(law.mu_d);
+  const __m512d step = _mm512_set1_pd(dt);
+  const std::uint32_t whole = t.n & ~7u;
+  for (std::uint32_t j = 0; j < whole; j += 8) {
+    const std::uint32_t *a = t.a + j, *b = t.b + j;
+    const __m512d ra = load8(s.radius, a), rb = load8(s.radius, b);
+    const __m512d r = _mm512_loadu_pd(t.r + j), inv_r = _mm512_loadu_pd(t.inv_r + j);
+    const __m512d nx = _mm512_mul_pd(_mm512_loadu_pd(t.dx + j), inv_r);
+    const __m512d ny = _mm512_mul_pd(_mm512_loadu_pd(t.dy + j), inv_r);
+    const __m512d xi = _mm512_sub_pd(_mm512_add_pd(ra, rb), r);
+    const __m512d dvx = _mm512_sub_pd(load8(s.vx, b), load8(s.vx, a));
+    const __m512d dvy = _mm512_sub_pd(load8(s.vy, b), load8(s.vy, a));
+    const __m512d v_n = _mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny));
+    const __m512d l_a = _mm512_sub_pd(ra, _mm512_mul_pd(half, xi));
+    const __m512d l_b = _mm512_sub_pd(rb, _mm512_mul_pd(half, xi));
+    const __m512d spin =
+        _mm512_add_pd(_mm512_mul_pd(load8(s.omega, a), l_a), _mm512_mul_pd(load8(s.omega, b), l_b));
+    const __m512d v_s =
+        _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(negate(dvx), ny), _mm512_mul_pd(dvy, nx)), spin);
+    // contact_force
+    const __m512d f_el = _mm512_maskz_sub_pd(_mm512_cmp_pd_mask(xi, zero, _CMP_GT_OQ),
+                                             _mm512_mul_pd(k_n, xi), _mm512_mul_pd(gamma, v_n));
+    const __m512d f_rep = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(f_el, zero, _CMP_GT_OQ), f_el);
+    const __m512d f_adh =
+        law.adhesion == AdhesionModel::none
+            ? zero
+            : adhesion_forces(law, xi, r,
+                              _mm512_div_pd(_mm512_mul_pd(ra, rb), _mm512_add_pd(ra, rb)));
+    const __m512d load = _mm512_add_pd(f_rep, f_adh);
+    __m512d spring = _mm512_add_pd(load8(eta, t.k + j), _mm512_mul_pd(v_s, step));
+    __m512d f_s = _mm512_sub_pd(_mm512_mul_pd(minus_k_s, spring), _mm512_mul_pd(gamma_s, v_s));
+    const __m512d cap = _mm512_mul_pd(mu_s, load);
+    const __mmask8 slides = _mm512_cmp_pd_mask(magnitude(f_s), cap, _CMP_GT_OQ);
+    if (slides != 0) {
+      const __m512d dir = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(f_s, zero, _CMP_GT_OQ),
+                                               _mm512_set1_pd(-1.0), _mm512_set1_pd(1.0));
+      f_s = _mm512_mask_mul_pd(f_s, slides, _mm512_mul_pd(dir, mu_d), load);
+      spring = law.k_s > 0.0 ? _mm512_mask_div_pd(spring, slides, _mm512_mul_pd(negate(dir), cap),
+                                                  _mm512_set1_pd(law.k_s))
+                             : _mm512_mask_mov_pd(spring, slides, zero);
+    }
+    store8(eta, t.k + j, spring);
+    const __m512d f_n = _mm512_sub_pd(f_rep, f_adh);
+    store_results(negate(_mm512_sub_pd(_mm512_mul_pd(f_n, nx), _mm512_mul_pd(f_s, ny))),
+                  negate(_mm512_add_pd(_mm512_mul_pd(f_n, ny), _mm512_mul_pd(f_s, nx))),
+                  _mm512_mul_pd(negate(l_a), f_s), _mm512_mul_pd(negate(l_b), f_s), t.k + j,
+                  result);
+  }
+  for (std::uint32_t j = whole; j < t.n; ++j) evaluate_touching_pair(law, s, dt, t, j, eta, result);
+}
+
+#undef TONERDEM_AVX512
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+}  // namespace
+
+TouchingLawPass touching_law_pass_for_this_cpu() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") ? touching_law_pass_avx512 : touching_law_pass_baseline;
+}
+
+}  // namespace tonerdem::kernels
