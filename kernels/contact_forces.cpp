@@ -52,51 +52,34 @@ void root_and_inverse(double* r, double* inv_r, std::uint32_t n) {
   version(r, inv_r, n);
 }
 
-/// The law of every pair when all spheres share one material.
-struct OneLaw {
-  ContactLaw law;
-  const ContactLaw& operator()(std::uint32_t, std::uint32_t) const { return law; }
-};
-
 /// Blocks [first, end) of the pair list, each in three passes: distances (resets the pairs out of
 /// reach and compacts those within it), r and 1/r of the compacted pairs (independent iterations,
-/// which vectorise: the divider's latency no longer stalls each pair), then the contact law (in
-/// AVX-512 vectors where the CPU has them and all spheres share one law: pair_law_pass.hpp). The
-/// arithmetic of each pair is that of one pass; only the order of evaluation differs.
-/// `law_of(a, b)` picks the material pair's law (hoisted when all spheres share one). The
-/// arguments are by value, so that the loops keep them in registers across the stores (a one-byte
-/// store may alias anything reached through a pointer).
+/// which vectorise: the divider's latency no longer stalls each pair), then the contact law. The
+/// first and the last pass run in AVX-512 vectors where the CPU has them and all spheres share one
+/// law (pair_block_passes.hpp). The arithmetic of each pair is that of one pass; only the order of
+/// evaluation differs. `law_of(a, b)` picks the material pair's law (hoisted when all spheres share
+/// one). The arguments are by value, so that the loops keep them in registers across the stores (a
+/// one-byte store may alias anything reached through a pointer).
 template <class LawOf>
 void pair_blocks(SphereView s, PeriodicBox box, LawOf law_of, double dt, PairState st,
                  std::size_t first, std::size_t end) {
   const std::size_t n = st.n;
+  constexpr bool one_law = std::is_same_v<LawOf, OneLaw>;
+  static const PairBlockPasses widest = pair_block_passes_for_this_cpu();
   for (std::size_t blk = first; blk < end; ++blk) {
     TouchingBlock t;
     const std::size_t k0 = blk * pair_block, k1 = k0 + pair_block < n ? k0 + pair_block : n;
-    for (std::size_t k = k0; k < k1; ++k) {
-      const std::uint32_t a = st.pairs[k].a, b = st.pairs[k].b;
-      const double dx = box.dx(s.x[b] - s.x[a]), dy = box.dy(s.y[b] - s.y[a]);
-      const double r2 = dx * dx + dy * dy;
-      const double reach = s.radius[a] + s.radius[b] + law_of(a, b).reach();
-      const bool within = r2 < reach * reach;
-      st.touching[k] = within;
-      if (!within) st.eta[k] = 0.0;
-      t.k[t.n] = static_cast<std::uint32_t>(k);
-      t.a[t.n] = a;
-      t.b[t.n] = b;
-      t.dx[t.n] = dx;
-      t.dy[t.n] = dy;
-      t.r[t.n] = r2;
-      t.n += within;
-    }
+    if constexpr (one_law)
+      widest.find_touching(law_of.law, s, box, st.pairs, k0, k1, st.touching, st.eta, t);
+    else
+      find_touching_pairs(s, box, law_of, st.pairs, k0, k1, st.touching, st.eta, t);
     if (st.within != nullptr) {
       std::copy(t.k, t.k + t.n, st.within + k0);
       st.within_count[blk] = t.n;
     }
     root_and_inverse(t.r, t.inv_r, t.n);
-    if constexpr (std::is_same_v<LawOf, OneLaw>) {
-      static const TouchingLawPass widest = touching_law_pass_for_this_cpu();
-      widest(law_of.law, s, dt, t, st.eta, st.result);
+    if constexpr (one_law) {
+      widest.evaluate(law_of.law, s, dt, t, st.eta, st.result);
     } else {
       for (std::uint32_t j = 0; j < t.n; ++j)
         evaluate_touching_pair(law_of(t.a[j], t.b[j]), s, dt, t, j, st.eta, st.result);

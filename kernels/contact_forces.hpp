@@ -9,7 +9,7 @@
 
 #include "kernels/contact_law.hpp"
 #include "kernels/neighbor_list.hpp"
-#include "kernels/pair_law_pass.hpp"
+#include "kernels/pair_block_passes.hpp"
 #include "kernels/views.hpp"
 
 namespace tonerdem::kernels {

@@ -1,7 +1,8 @@
-// The contact law over a block's touching pairs: the widest version this CPU runs (AVX-512 where
-// it has it) against the scalar baseline, bit for bit, for every branch of the law (contact and
-// adhesive gap, beyond the pull-off, sticking and sliding, each adhesion model, no tangential
-// spring) and for blocks whose length is not a multiple of the vector width.
+// The two passes of a block of the pair list: the widest versions this CPU runs (AVX-512 where it
+// has it) against the scalar baseline, bit for bit. The distances: in a periodic box (pairs across
+// its edges) and an open one, with and without an adhesion reach. The contact law: every branch
+// (contact and adhesive gap, beyond the pull-off, sticking and sliding, each adhesion model, no
+// tangential spring). Both for blocks whose length is not a multiple of the vector width.
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,7 +10,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "kernels/pair_law_pass.hpp"
+#include "kernels/pair_block_passes.hpp"
 #include "support/systems.hpp"
 
 using namespace tonerdem;
@@ -79,7 +80,75 @@ struct RandomBlock {
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
+/// Spheres placed at random in a 60 um x 45 um box and the pairs of them closer than 3 um beyond
+/// contact (minimum image when periodic), in increasing (a, b).
+struct RandomList {
+  std::vector<double> x, y, radius;
+  std::vector<kernels::SpherePair> pairs;
+  kernels::PeriodicBox box;
+
+  RandomList(bool periodic, std::uint64_t seed) {
+    const double lx = 60e-6, ly = 45e-6;
+    box = {0.0, 0.0, periodic ? lx : 0.0, periodic ? ly : 0.0};
+    CounterRng rng(seed, 0, RngPurpose::placement);
+    for (int i = 0; i < 120; ++i) {
+      x.push_back(rng.uniform(0.0, lx));
+      y.push_back(rng.uniform(0.0, ly));
+      radius.push_back(rng.uniform(4e-6, 6e-6));
+    }
+    for (std::uint32_t a = 0; a < x.size(); ++a)
+      for (std::uint32_t b = a + 1; b < x.size(); ++b) {
+        const double d = std::hypot(box.dx(x[b] - x[a]), box.dy(y[b] - y[a]));
+        if (d < radius[a] + radius[b] + 3e-6) pairs.push_back({a, b, (std::uint64_t{a} << 32) | b});
+      }
+  }
+
+  kernels::SphereView view() const {
+    return {.n = x.size(), .x = x.data(), .y = y.data(), .radius = radius.data()};
+  }
+};
+
 }  // namespace
+
+TEST_CASE("the widest distance pass finds the baseline's touching pairs", "[kernels]") {
+  const bool periodic = GENERATE(true, false);
+  const bool adhesive = GENERATE(true, false);
+  CAPTURE(periodic, adhesive);
+  kernels::ContactLaw law = testing::adhesive_toner_law();
+  if (!adhesive) law.adhesion = kernels::AdhesionModel::none;
+  const RandomList list(periodic, 5);
+  REQUIRE(list.pairs.size() > 600);
+  // Blocks of 256 pairs, of 253 (not a multiple of 8), of 5 (no whole vector), starting anywhere.
+  const std::size_t ranges[][2] = {{0, 256}, {256, 509}, {509, 514}, {600, 600}};
+  std::size_t within = 0, across = 0;
+  for (const auto& range : ranges) {
+    const std::size_t k0 = range[0], k1 = range[1], n = list.pairs.size();
+    std::vector<std::uint8_t> touch_base(n, 7), touch_wide(n, 7);
+    std::vector<double> eta_base(n, 1e-9), eta_wide(n, 1e-9);
+    kernels::TouchingBlock base, wide;
+    kernels::pair_block_passes_baseline().find_touching(law, list.view(), list.box,
+                                                        list.pairs.data(), k0, k1,
+                                                        touch_base.data(), eta_base.data(), base);
+    kernels::pair_block_passes_for_this_cpu().find_touching(
+        law, list.view(), list.box, list.pairs.data(), k0, k1, touch_wide.data(), eta_wide.data(),
+        wide);
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      differ += touch_base[k] != touch_wide[k] || bits(eta_base[k]) != bits(eta_wide[k]);
+    REQUIRE(base.n == wide.n);
+    for (std::uint32_t j = 0; j < base.n; ++j) {
+      differ += base.k[j] != wide.k[j] || base.a[j] != wide.a[j] || base.b[j] != wide.b[j] ||
+                bits(base.dx[j]) != bits(wide.dx[j]) || bits(base.dy[j]) != bits(wide.dy[j]) ||
+                bits(base.r[j]) != bits(wide.r[j]);
+      across += std::fabs(list.x[base.b[j]] - list.x[base.a[j]]) > 30e-6;
+    }
+    CHECK(differ == 0);
+    within += base.n;
+    if (k1 - k0 > 200) CHECK(base.n < k1 - k0);  // pairs out of reach in the long blocks
+  }
+  CHECK(within > 20);
+  if (periodic) CHECK(across > 0);  // pairs within reach across the box's edges
+}
 
 TEST_CASE("the widest contact-law pass gives the baseline's bits", "[kernels]") {
   kernels::ContactLaw law = testing::adhesive_toner_law();
@@ -96,9 +165,10 @@ TEST_CASE("the widest contact-law pass gives the baseline's bits", "[kernels]") 
   const RandomBlock block(count, law.pull_off, 17 + count);
   std::vector<double> eta_base = block.eta, eta_wide = block.eta;
   std::vector<kernels::PairResult> base(block.listed), wide(block.listed);
-  kernels::touching_law_pass_baseline(law, block.view(), dt, block.t, eta_base.data(), base.data());
-  kernels::touching_law_pass_for_this_cpu()(law, block.view(), dt, block.t, eta_wide.data(),
-                                            wide.data());
+  kernels::pair_block_passes_baseline().evaluate(law, block.view(), dt, block.t, eta_base.data(),
+                                                 base.data());
+  kernels::pair_block_passes_for_this_cpu().evaluate(law, block.view(), dt, block.t,
+                                                     eta_wide.data(), wide.data());
 
   std::size_t differ = 0, slid = 0, stuck = 0, gaps = 0;
   for (std::uint32_t j = 0; j < count; ++j) {

@@ -1,20 +1,27 @@
-#include "kernels/pair_law_pass.hpp"
+#include "kernels/pair_block_passes.hpp"
 
 #include <immintrin.h>
 
 namespace tonerdem::kernels {
 
-void touching_law_pass_baseline(const ContactLaw& law, const SphereView& s, double dt,
-                                const TouchingBlock& t, double* __restrict eta,
-                                PairResult* __restrict result) {
+namespace {
+
+void find_touching_baseline(const ContactLaw& law, SphereView s, PeriodicBox box,
+                            const SpherePair* pairs, std::size_t k0, std::size_t k1,
+                            std::uint8_t* __restrict touching, double* __restrict eta,
+                            TouchingBlock& t) {
+  find_touching_pairs(s, box, OneLaw{law}, pairs, k0, k1, touching, eta, t);
+}
+
+void evaluate_baseline(const ContactLaw& law, SphereView s, double dt, const TouchingBlock& t,
+                       double* __restrict eta, PairResult* __restrict result) {
   for (std::uint32_t j = 0; j < t.n; ++j) evaluate_touching_pair(law, s, dt, t, j, eta, result);
 }
 
-namespace {
-
-// The AVX-512 pass: contact_force (contact_law.hpp) and evaluate_touching_pair, eight pairs per
-// vector, each operation in the scalar order; branches become masks, except the uniform ones
-// (the adhesion model) and the friction cap's, taken only when a lane slides.
+// The AVX-512 passes: find_touching_pairs, and contact_force (contact_law.hpp) with
+// evaluate_touching_pair, eight pairs per vector, each operation in the scalar order; branches
+// become masks, except the uniform ones (the adhesion model) and the friction cap's, taken only
+// when a lane slides.
 
 // GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
 // with itself, which -Wmaybe-uninitialized reports where they are inlined.
@@ -35,7 +42,8 @@ TONERDEM_AVX512 __m512d magnitude(__m512d v) {
 }
 
 /// base[index[0]], ..., base[index[7]] by scalar loads (cheaper than a gather instruction).
-TONERDEM_AVX512 __m512d load8(const double* base, const std::uint32_t* index) {
+template <class Index>
+TONERDEM_AVX512 __m512d load8(const double* base, const Index& index) {
   const __m128d l0 = _mm_loadh_pd(_mm_load_sd(base + index[0]), base + index[1]);
   const __m128d l1 = _mm_loadh_pd(_mm_load_sd(base + index[2]), base + index[3]);
   const __m128d l2 = _mm_loadh_pd(_mm_load_sd(base + index[4]), base + index[5]);
@@ -50,6 +58,74 @@ TONERDEM_AVX512 void store8(double* base, const std::uint32_t* index, __m512d v)
   alignas(64) double lane[8];
   _mm512_store_pd(lane, v);
   for (int l = 0; l < 8; ++l) base[index[l]] = lane[l];
+}
+
+/// Sphere a or b of the pairs p[0], p[1], ... (an index for load8).
+template <std::uint32_t SpherePair::*Side>
+struct PairSide {
+  const SpherePair* p;
+  std::uint32_t operator[](int l) const { return p[l].*Side; }
+};
+
+/// PeriodicBox::min_image of eight differences.
+TONERDEM_AVX512 __m512d min_image(__m512d d, double period) {
+  const __m512d half = _mm512_set1_pd(0.5 * period), shift = _mm512_set1_pd(period);
+  const __mmask8 periodic = period > 0.0 ? 0xff : 0;
+  const __m512d down =
+      _mm512_maskz_mov_pd(periodic & _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), shift);
+  const __m512d up =
+      _mm512_maskz_mov_pd(periodic & _mm512_cmp_pd_mask(d, negate(half), _CMP_LT_OQ), shift);
+  return _mm512_sub_pd(d, _mm512_sub_pd(down, up));
+}
+
+/// The lanes of v where `keep` is set, packed to the front, stored at out (all eight lanes are
+/// written: out has room for them).
+TONERDEM_AVX512 void compress_store(std::uint32_t* out, __mmask8 keep, __m256i v) {
+  _mm256_storeu_si256(
+      reinterpret_cast<__m256i*>(out),
+      _mm512_castsi512_si256(_mm512_maskz_compress_epi32(keep, _mm512_castsi256_si512(v))));
+}
+TONERDEM_AVX512 void compress_store(double* out, __mmask8 keep, __m512d v) {
+  _mm512_storeu_pd(out, _mm512_maskz_compress_pd(keep, v));
+}
+
+[[gnu::target("avx512f")]] void find_touching_avx512(const ContactLaw& law, SphereView s,
+                                                     PeriodicBox box, const SpherePair* pairs,
+                                                     std::size_t k0, std::size_t k1,
+                                                     std::uint8_t* __restrict touching,
+                                                     double* __restrict eta, TouchingBlock& t) {
+  const double law_reach = law.reach();
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  std::size_t k = k0;
+  for (; k + 8 <= k1; k += 8) {
+    const SpherePair* p = pairs + k;
+    const PairSide<&SpherePair::a> a{p};
+    const PairSide<&SpherePair::b> b{p};
+    const __m512d dx = min_image(_mm512_sub_pd(load8(s.x, b), load8(s.x, a)), box.period_x);
+    const __m512d dy = min_image(_mm512_sub_pd(load8(s.y, b), load8(s.y, a)), box.period_y);
+    const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m512d reach = _mm512_add_pd(_mm512_add_pd(load8(s.radius, a), load8(s.radius, b)),
+                                        _mm512_set1_pd(law_reach));
+    const __mmask8 within = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+    // One byte per pair: 1 within reach, else 0.
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(touching + k),
+                     _mm512_cvtepi64_epi8(_mm512_maskz_mov_epi64(within, _mm512_set1_epi64(1))));
+    _mm512_mask_storeu_pd(eta + k, static_cast<__mmask8>(~within), zero);
+    const __m512i ab = _mm512_permutex2var_epi64(
+        _mm512_loadu_si512(p), _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0),
+        _mm512_loadu_si512(p + 4));  // a | b << 32 of the eight pairs
+    const __m256i index =
+        _mm512_cvtepi64_epi32(_mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(k)), lane));
+    compress_store(t.k + t.n, within, index);
+    compress_store(t.a + t.n, within, _mm512_cvtepi64_epi32(ab));
+    compress_store(t.b + t.n, within, _mm512_cvtepi64_epi32(_mm512_srli_epi64(ab, 32)));
+    compress_store(t.dx + t.n, within, dx);
+    compress_store(t.dy + t.n, within, dy);
+    compress_store(t.r + t.n, within, r2);
+    t.n += static_cast<std::uint32_t>(__builtin_popcount(within));
+  }
+  find_touching_pairs(s, box, OneLaw{law}, pairs, k, k1, touching, eta, t);
 }
 
 /// adhesion_force for eight pairs (gap = -xi).
@@ -94,10 +170,9 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
   store_pair_of_records(r57, result + k[5], result + k[7]);
 }
 
-[[gnu::target("avx512f")]] void touching_law_pass_avx512(const ContactLaw& law, const SphereView& s,
-                                                         double dt, const TouchingBlock& t,
-                                                         double* __restrict eta,
-                                                         PairResult* __restrict result) {
+[[gnu::target("avx512f")]] void evaluate_avx512(const ContactLaw& law, SphereView s, double dt,
+                                                const TouchingBlock& t, double* __restrict eta,
+                                                PairResult* __restrict result) {
   static_assert(sizeof(PairResult) == 32);  // store_results writes records of four doubles
   const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
   const __m512d k_n = _mm512_set1_pd(law.k), gamma = _mm512_set1_pd(law.gamma);
@@ -160,9 +235,12 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
 
 }  // namespace
 
-TouchingLawPass touching_law_pass_for_this_cpu() {
+PairBlockPasses pair_block_passes_baseline() { return {find_touching_baseline, evaluate_baseline}; }
+
+PairBlockPasses pair_block_passes_for_this_cpu() {
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") ? touching_law_pass_avx512 : touching_law_pass_baseline;
+  if (__builtin_cpu_supports("avx512f")) return {find_touching_avx512, evaluate_avx512};
+  return pair_block_passes_baseline();
 }
 
 }  // namespace tonerdem::kernels
