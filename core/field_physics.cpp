@@ -101,7 +101,6 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
   const ElectricConfig& e = setup_.electric_params;
   const std::size_t n = p.body_count();
   if (n == 0) return;
-  if (step % static_cast<std::uint64_t>(e.path_interval) == 0) update_paths(p, contacts, box);
   for (auto* v : {&gap_, &tangential_, &radius_, &capacitance_, &leak_, &delta_v_}) v->resize(n);
   nearest_.resize(n);
   // Each body's sphere nearest the drum surface: its gap, radius and tangential coordinate.
@@ -121,19 +120,26 @@ void FieldPhysics::add_electric(ParticleStore& p, const ContactStore& contacts,
     radius_[i] = p.radius[near];
     tangential_[i] = p.sx[near];
   });
-  // Screening (which particles face the drum) changes on the time scale of the paths.
-  if (step % static_cast<std::uint64_t>(e.path_interval) == 0 || p.drum_exposed.size() != n) {
+  // The conducting paths, and the screening (which particles face the drum), which changes on
+  // the time scale of the paths. Both are serial and independent: on two threads they run at once.
+  const bool path_step = step % static_cast<std::uint64_t>(e.path_interval) == 0;
+  const bool screen_now = path_step || p.drum_exposed.size() != n;
+  p.drum_exposed.resize(n);
+  const auto screen = [&] {
     const double bin = 0.5 * *std::min_element(radius_.begin(), radius_.end());
     const double origin = *std::min_element(tangential_.begin(), tangential_.end());
-    p.drum_exposed.resize(n);
     kernels::mark_exposed(n, tangential_.data(), gap_.data(), radius_.data(), p.body_id.data(),
                           {origin, bin, 0.0}, e.range, screening_, p.drum_exposed.data());
-  }
-  for (std::size_t i = 0; i < n; ++i) {
+  };
+  if (path_step)
+    kernels::concurrently([&] { update_paths(p, contacts, box); }, screen);
+  else if (screen_now)
+    screen();
+  kernels::parallel_for(n, [&](std::size_t i) {
     const bool touching = gap_[i] <= 0.0, exposed = p.drum_exposed[i] && gap_[i] < e.range;
     capacitance_[i] = exposed ? (touching ? e.c_ul : e.c_id) : 0.0;
     leak_[i] = touching && exposed ? e.r_ul : inf;
-  }
+  });
   kernels::update_charges(n, p.path_resistance.data(), capacitance_.data(), leak_.data(),
                           drum_voltage(t), dt, p.charge.data(), delta_v_.data());
   // Force towards the drum: bulk form on touching particles, sphere-plane form within range.

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <cstddef>
+#include <exception>
 
 #include "kernels/views.hpp"
 
@@ -65,6 +66,34 @@ bool parallel_chunks_any(std::size_t n, const Body& body) {
     any = body(c.begin, c.end);
   }
   return any;
+}
+
+/// first() and second(), two independent stages that each write only their own outputs: at once
+/// on two threads, one each (a team of one runs both), or one after the other inline. An
+/// exception of either is rethrown after both ended (the first's if both threw).
+template <class First, class Second>
+void concurrently(const First& first, const Second& second) {
+  std::exception_ptr failed[2];
+  const auto run = [](const auto& stage, std::exception_ptr& error) {
+    try {
+      stage();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  };
+  if (runs_inline()) {
+    run(first, failed[0]);
+    run(second, failed[1]);
+  } else {
+#pragma omp parallel num_threads(2)
+    {
+      const int thread = omp_get_thread_num();
+      if (thread == 0) run(first, failed[0]);
+      if (thread == 1 || omp_get_num_threads() == 1) run(second, failed[1]);
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace tonerdem::kernels

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <stdexcept>
 #include <vector>
 
 using namespace tonerdem;
@@ -82,4 +83,44 @@ TEST_CASE("inside a parallel region a loop runs inline on the calling thread", "
     CHECK(seen == std::vector<int>{1, 1});
   });
   with_threads(1, [] { CHECK(kernels::runs_inline()); });
+}
+
+TEST_CASE("concurrently runs both stages once, on two threads when it has them", "[kernels]") {
+  const int threads = GENERATE(1, 2, 3);
+  CAPTURE(threads);
+  int first = 0, second = 0, first_thread = -1, second_thread = -1;
+  with_threads(threads, [&] {
+    kernels::concurrently(
+        [&] {
+          ++first;
+          first_thread = omp_get_thread_num();
+        },
+        [&] {
+          ++second;
+          second_thread = omp_get_thread_num();
+        });
+  });
+  CHECK(first == 1);
+  CHECK(second == 1);
+  if (threads == 1) {
+    CHECK(first_thread == 0);
+    CHECK(second_thread == 0);
+  } else {
+    CHECK(first_thread != second_thread);  // one stage on each of two threads
+  }
+}
+
+TEST_CASE("concurrently rethrows a stage's exception after both stages ended", "[kernels]") {
+  const int threads = GENERATE(1, 2);
+  CAPTURE(threads);
+  with_threads(threads, [&] {
+    bool other_ran = false;
+    CHECK_THROWS_WITH(
+        kernels::concurrently([] { throw std::runtime_error("first"); }, [&] { other_ran = true; }),
+        "first");
+    CHECK(other_ran);
+    CHECK_THROWS_WITH(kernels::concurrently([] { throw std::runtime_error("first"); },
+                                            [] { throw std::runtime_error("second"); }),
+                      "first");
+  });
 }
