@@ -2,6 +2,8 @@
 
 #include <immintrin.h>
 
+#include <cstdint>
+
 namespace tonerdem::kernels {
 
 namespace {
@@ -60,6 +62,20 @@ TONERDEM_AVX512 void store8(double* base, const std::uint32_t* index, __m512d v)
   for (int l = 0; l < 8; ++l) base[index[l]] = lane[l];
 }
 
+/// Software prefetch of the pair arrays this many pairs ahead (16 KB of results): at 10^6
+/// spheres a step streams ~20 arrays at once, more than this machine's prefetchers follow
+/// (PERFORMANCE.md §1). A prefetch never faults, so the address may lie past an array's end; it is
+/// formed as an integer, without pointer arithmetic beyond the array.
+constexpr std::size_t prefetch_pairs_ahead = 512;
+
+/// Prefetches the line of at[prefetch_pairs_ahead + extra], to be read or (Write) written.
+template <bool Write, class T>
+TONERDEM_AVX512 void prefetch_ahead(const T* at, std::size_t extra = 0) {
+  const std::uintptr_t address =
+      reinterpret_cast<std::uintptr_t>(at) + (prefetch_pairs_ahead + extra) * sizeof(T);
+  __builtin_prefetch(reinterpret_cast<const void*>(address), Write ? 1 : 0);
+}
+
 /// Sphere a or b of the pairs p[0], p[1], ... (an index for load8).
 template <std::uint32_t SpherePair::*Side>
 struct PairSide {
@@ -100,6 +116,10 @@ TONERDEM_AVX512 void compress_store(double* out, __mmask8 keep, __m512d v) {
   std::size_t k = k0;
   for (; k + 8 <= k1; k += 8) {
     const SpherePair* p = pairs + k;
+    prefetch_ahead<false>(p);  // the eight pairs' two lines, their springs, their flags
+    prefetch_ahead<false>(p, 4);
+    prefetch_ahead<true>(eta + k);
+    if (k % 64 == 0) prefetch_ahead<true>(touching + k);
     const PairSide<&SpherePair::a> a{p};
     const PairSide<&SpherePair::b> b{p};
     const __m512d dx = min_image(_mm512_sub_pd(load8(s.x, b), load8(s.x, a)), box.period_x);
@@ -181,6 +201,7 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
   const __m512d step = _mm512_set1_pd(dt);
   const std::uint32_t whole = t.n & ~7u;
   for (std::uint32_t j = 0; j < whole; j += 8) {
+    for (std::size_t l = 0; l < 8; l += 2) prefetch_ahead<true>(result + t.k[j], l);  // 4 lines
     const std::uint32_t *a = t.a + j, *b = t.b + j;
     const __m512d ra = load8(s.radius, a), rb = load8(s.radius, b);
     const __m512d r = _mm512_loadu_pd(t.r + j), inv_r = _mm512_loadu_pd(t.inv_r + j);
