@@ -116,7 +116,9 @@ TONERDEM_AVX512 void compress_store(double* out, __mmask8 keep, __m512d v) {
   std::size_t k = k0;
   for (; k + 8 <= k1; k += 8) {
     const SpherePair* p = pairs + k;
-    prefetch_ahead<false>(p);  // the eight pairs' two lines, their springs, their flags
+    // prefetch_pairs_ahead further on: the pair list's two lines, the springs' line and, every 64
+    // pairs, the flags' line.
+    prefetch_ahead<false>(p);
     prefetch_ahead<false>(p, 4);
     prefetch_ahead<true>(eta + k);
     if (k % 64 == 0) prefetch_ahead<true>(touching + k);
@@ -148,9 +150,9 @@ TONERDEM_AVX512 void compress_store(double* out, __mmask8 keep, __m512d v) {
   find_touching_pairs(s, box, OneLaw{law}, pairs, k, k1, touching, eta, t);
 }
 
-/// adhesion_force for eight pairs (gap = -xi).
-TONERDEM_AVX512 __m512d adhesion_forces(const ContactLaw& law, __m512d xi, __m512d r,
-                                        __m512d r_star) {
+/// adhesion_force for eight pairs (gap = -xi), R* = R_a R_b / (R_a + R_b) taken only with adhesion.
+TONERDEM_AVX512 __m512d adhesion_forces(const ContactLaw& law, __m512d xi, __m512d r, __m512d ra,
+                                        __m512d rb) {
   if (law.adhesion == AdhesionModel::none) return _mm512_setzero_pd();
   const __m512d gap = negate(xi);
   // The force where !(gap >= pull_off), as the scalar test reads (NaN included).
@@ -160,6 +162,7 @@ TONERDEM_AVX512 __m512d adhesion_forces(const ContactLaw& law, __m512d xi, __m51
     const __m512d z0 = _mm512_set1_pd(law.z0);
     d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(gap, z0, _CMP_GT_OQ), z0, gap);
   }
+  const __m512d r_star = _mm512_div_pd(_mm512_mul_pd(ra, rb), _mm512_add_pd(ra, rb));
   const __m512d num = _mm512_mul_pd(_mm512_set1_pd(law.hamaker), r_star);
   const __m512d den = _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(12.0), d), d);
   return _mm512_maskz_div_pd(within, num, den);
@@ -211,8 +214,8 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
     const __m512d dvx = _mm512_sub_pd(load8(s.vx, b), load8(s.vx, a));
     const __m512d dvy = _mm512_sub_pd(load8(s.vy, b), load8(s.vy, a));
     const __m512d v_n = _mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny));
-    const __m512d l_a = _mm512_sub_pd(ra, _mm512_mul_pd(half, xi));
-    const __m512d l_b = _mm512_sub_pd(rb, _mm512_mul_pd(half, xi));
+    const __m512d half_xi = _mm512_mul_pd(half, xi);
+    const __m512d l_a = _mm512_sub_pd(ra, half_xi), l_b = _mm512_sub_pd(rb, half_xi);
     const __m512d spin =
         _mm512_add_pd(_mm512_mul_pd(load8(s.omega, a), l_a), _mm512_mul_pd(load8(s.omega, b), l_b));
     const __m512d v_s =
@@ -221,11 +224,7 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
     const __m512d f_el = _mm512_maskz_sub_pd(_mm512_cmp_pd_mask(xi, zero, _CMP_GT_OQ),
                                              _mm512_mul_pd(k_n, xi), _mm512_mul_pd(gamma, v_n));
     const __m512d f_rep = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(f_el, zero, _CMP_GT_OQ), f_el);
-    const __m512d f_adh =
-        law.adhesion == AdhesionModel::none
-            ? zero
-            : adhesion_forces(law, xi, r,
-                              _mm512_div_pd(_mm512_mul_pd(ra, rb), _mm512_add_pd(ra, rb)));
+    const __m512d f_adh = adhesion_forces(law, xi, r, ra, rb);
     const __m512d load = _mm512_add_pd(f_rep, f_adh);
     __m512d spring = _mm512_add_pd(load8(eta, t.k + j), _mm512_mul_pd(v_s, step));
     __m512d f_s = _mm512_sub_pd(_mm512_mul_pd(minus_k_s, spring), _mm512_mul_pd(gamma_s, v_s));
