@@ -1,8 +1,8 @@
 #include "kernels/pair_block_passes.hpp"
 
-#include <immintrin.h>
-
 #include <cstdint>
+
+#include "kernels/avx512_lanes.hpp"
 
 namespace tonerdem::kernels {
 
@@ -32,16 +32,9 @@ void evaluate_baseline(const ContactLaw& law, SphereView s, double dt, const Tou
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#define TONERDEM_AVX512 [[gnu::target("avx512f"), gnu::always_inline]] inline
-
-TONERDEM_AVX512 __m512d negate(__m512d v) {
-  return _mm512_castsi512_pd(
-      _mm512_xor_si512(_mm512_castpd_si512(v), _mm512_set1_epi64(INT64_MIN)));
-}
-TONERDEM_AVX512 __m512d magnitude(__m512d v) {
-  return _mm512_castsi512_pd(
-      _mm512_and_si512(_mm512_castpd_si512(v), _mm512_set1_epi64(INT64_MAX)));
-}
+using avx512::magnitude;
+using avx512::min_image;
+using avx512::negate;
 
 /// base[index[0]], ..., base[index[7]] by scalar loads (cheaper than a gather instruction).
 template <class Index>
@@ -82,17 +75,6 @@ struct PairSide {
   const SpherePair* p;
   std::uint32_t operator[](int l) const { return p[l].*Side; }
 };
-
-/// PeriodicBox::min_image of eight differences.
-TONERDEM_AVX512 __m512d min_image(__m512d d, double period) {
-  const __m512d half = _mm512_set1_pd(0.5 * period), shift = _mm512_set1_pd(period);
-  const __mmask8 periodic = period > 0.0 ? 0xff : 0;
-  const __m512d down =
-      _mm512_maskz_mov_pd(periodic & _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), shift);
-  const __m512d up =
-      _mm512_maskz_mov_pd(periodic & _mm512_cmp_pd_mask(d, negate(half), _CMP_LT_OQ), shift);
-  return _mm512_sub_pd(d, _mm512_sub_pd(down, up));
-}
 
 /// The lanes of v where `keep` is set, packed to the front, stored at out (all eight lanes are
 /// written: out has room for them).
@@ -248,7 +230,6 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
   for (std::uint32_t j = whole; j < t.n; ++j) evaluate_touching_pair(law, s, dt, t, j, eta, result);
 }
 
-#undef TONERDEM_AVX512
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif

@@ -122,6 +122,10 @@ void DipoleCellSum::bin(std::size_t n, const std::uint32_t* id, const double* x,
   cell_start_.assign(n_cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  group_first_.clear();
+  for (std::size_t c = 0; c < n_cells; ++c)
+    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; k += dipole_group)
+      group_first_.push_back(k);
 
   xs_.resize(n);
   ys_.resize(n);
@@ -148,32 +152,28 @@ void DipoleCellSum::compute(std::size_t n, const std::uint32_t* id, const double
   const double rc2 = r_c * r_c;
   const Axis ax{0.0, 1.0, nx_, periodic_x_}, ay{0.0, 1.0, ny_, periodic_y_};
 
-  parallel_for(n, [&](std::size_t k) {
-    const std::uint32_t i = order_[k];
-    const int cx = static_cast<int>(cell_of_[i] % nx_), cy = static_cast<int>(cell_of_[i] / nx_);
+  const BinnedDipoles binned{xs_.data(), ys_.data(), mxs_.data(), mys_.data(), cell_start_.data()};
+  parallel_for(group_first_.size(), [&](std::size_t g) {
+    const std::uint32_t first = group_first_[g], cell = cell_of_[order_[first]];
+    const std::uint32_t count = std::min(dipole_group, cell_start_[cell + 1] - first);
     int cols[3], rows[3];
-    const int n_cols = neighbors(ax, cx, cols), n_rows = neighbors(ay, cy, rows);
-    const double xi = xs_[k], yi = ys_[k];
-    const Vec2 mi{mxs_[k], mys_[k]};
-    Vec2 b, f;
-    for (int r = 0; r < n_rows; ++r) {
-      for (int c = 0; c < n_cols; ++c) {
-        const std::size_t cell = static_cast<std::size_t>(rows[r]) * nx_ + cols[c];
-        for (std::uint32_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
-          if (s == k) continue;
-          const Vec2 d{box.dx(xi - xs_[s]), box.dy(yi - ys_[s])};
-          if (d.x * d.x + d.y * d.y >= rc2) continue;
-          const Vec2 mj{mxs_[s], mys_[s]};
-          add(b, dipole_field(mj, d));
-          if (force) add(f, dipole_pair_force(mi, mj, d));
-        }
+    const int n_cols = neighbors(ax, static_cast<int>(cell % nx_), cols);
+    const int n_rows = neighbors(ay, static_cast<int>(cell / nx_), rows);
+    std::uint32_t cells[9];  // rows bottom to top, cells left to right
+    int n_cells = 0;
+    for (int r = 0; r < n_rows; ++r)
+      for (int c = 0; c < n_cols; ++c)
+        cells[n_cells++] = static_cast<std::uint32_t>(rows[r] * nx_ + cols[c]);
+    DipoleGroupSums sums;
+    kernel_(binned, {first, count, cells, n_cells}, box, rc2, force, sums);
+    for (std::uint32_t l = 0; l < count; ++l) {
+      const std::uint32_t i = order_[first + l];
+      out_bx[i] = sums.bx[l];
+      out_by[i] = sums.by[l];
+      if (force) {
+        out_fx[i] = sums.fx[l];
+        out_fy[i] = sums.fy[l];
       }
-    }
-    out_bx[i] = b.x;
-    out_by[i] = b.y;
-    if (force) {
-      out_fx[i] = f.x;
-      out_fy[i] = f.y;
     }
   });
 }

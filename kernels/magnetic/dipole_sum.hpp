@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kernels/magnetic/dipole.hpp"
+#include "kernels/magnetic/dipole_group_sums.hpp"
 #include "kernels/views.hpp"
 
 namespace tonerdem::kernels::magnetic {
@@ -33,7 +34,8 @@ void dipole_sums_direct(std::size_t n, const double* x, const double* y, const d
 
 /// Truncated sum over a cell list with cells >= r_c (hard cut-off: partner j counts when its
 /// minimum image is closer than r_c; for r_c <= period/2 that is the disc of radius r_c).
-/// Data-parallel over particles (OpenMP; each particle writes only its own outputs).
+/// Data-parallel over groups of up to eight particles of a cell (OpenMP; each particle writes
+/// only its own outputs), each group summed by one kernel of dipole_group_sums.hpp.
 ///
 /// Determinism: particles are binned into cells whose geometry depends only on the positions
 /// (open dimensions: their bounding box), each cell's members are sorted by stable ID, and a
@@ -45,6 +47,10 @@ void dipole_sums_direct(std::size_t n, const double* x, const double* y, const d
 /// round-off (the order of the terms differs).
 class DipoleCellSum {
  public:
+  /// The group kernel: AVX-512 where the CPU has it; the baseline gives the same bits.
+  explicit DipoleCellSum(DipoleGroupKernel kernel = dipole_group_kernel_for_this_cpu())
+      : kernel_(kernel) {}
+
   /// Throws std::invalid_argument unless r_c is positive and finite.
   void compute(std::size_t n, const std::uint32_t* id, const double* x, const double* y,
                const double* mx, const double* my, const PeriodicBox& box, double r_c,
@@ -54,11 +60,13 @@ class DipoleCellSum {
   void bin(std::size_t n, const std::uint32_t* id, const double* x, const double* y,
            const double* mx, const double* my, const PeriodicBox& box, double r_c);
 
+  DipoleGroupKernel kernel_;
   int nx_ = 1, ny_ = 1;
   bool periodic_x_ = false, periodic_y_ = false;
   std::vector<std::uint32_t> cell_of_;       ///< cell of each particle (storage order)
   std::vector<std::uint32_t> cell_start_;    ///< prefix offsets of the cells in the binned order
   std::vector<std::uint32_t> order_;         ///< storage index of each binned slot
+  std::vector<std::uint32_t> group_first_;   ///< first binned slot of each group (in one cell)
   std::vector<double> xs_, ys_, mxs_, mys_;  ///< positions and moments in the binned order
 };
 

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <numeric>
 #include <random>
@@ -191,6 +192,51 @@ TEST_CASE("cell sums are bitwise identical across thread counts and storage orde
            permuted.fx[k] == ref.fx[i] && permuted.fy[k] == ref.fy[i];
   }
   CHECK(same);
+}
+
+TEST_CASE("the AVX-512 group kernel gives the baseline kernel's bits", "[dipole-sum]") {
+  // Dense cells (r_c = 8 spacings: ~70 particles, full groups and a partial one), cells of one
+  // group or less (2.5 spacings), and a sparse gas (cells of 0-3 particles); field and force, and
+  // the field alone.
+  const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  };
+  Layer gas;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    gas.id.push_back(299 - i);
+    gas.x.push_back(400 * kA * u(rng));
+    gas.y.push_back(300 * kA * u(rng));
+    gas.mx.push_back(kM * (2.0 * u(rng) - 1.0));
+    gas.my.push_back(kM * (2.0 * u(rng) - 1.0));
+  }
+  gas.box.period_x = 400 * kA;
+  const std::vector<std::pair<Layer, const char*>> layers{
+      {hex_layer(40, 40, Geometry::periodic, Moments::random), "periodic 40x40"},
+      {hex_layer(30, 30, Geometry::open, Moments::aligned), "open 30x30"},
+      {hex_layer(30, 4, Geometry::strip, Moments::random), "strip 30x4"},
+      {gas, "gas"}};
+  DipoleCellSum baseline(dipole_group_kernel_baseline()), widest;
+  for (const auto& [layer, what] : layers)
+    for (const double r_c : {kDefaultCutoffSpacings * kA, 2.5 * kA, 30.0 * kA})
+      for (const bool force : {true, false}) {
+        const Layer& l = layer;  // a local a lambda can capture (Clang 14: no structured binding)
+        Sums a(l.n()), b(l.n());
+        const auto run = [&](DipoleCellSum& sum, Sums& out) {
+          sum.compute(l.n(), l.id.data(), l.x.data(), l.y.data(), l.mx.data(), l.my.data(), l.box,
+                      r_c, out.bx.data(), out.by.data(), force ? out.fx.data() : nullptr,
+                      force ? out.fy.data() : nullptr);
+        };
+        run(baseline, a);
+        run(widest, b);
+        INFO(what << ", r_c/a = " << r_c / kA << (force ? ", field and force" : ", field"));
+        CHECK(same_bits(a.bx, b.bx));
+        CHECK(same_bits(a.by, b.by));
+        CHECK(same_bits(a.fx, b.fx));
+        CHECK(same_bits(a.fy, b.fy));
+        CHECK(std::any_of(a.fx.begin(), a.fx.end(), [&](double v) { return force == (v != 0.0); }));
+      }
 }
 
 TEST_CASE("head-to-tail chain of three dipoles against the closed form", "[dipole-sum]") {
