@@ -164,7 +164,18 @@ void Simulation::rebuild() {
   x_at_build_.assign(s.x, s.x + s.n);
   y_at_build_.assign(s.y, s.y + s.n);
   material_ = kernels::shared_material(p_.spheres());
+  mark_near_boundaries();
   ++rebuilds_;
+}
+
+void Simulation::mark_near_boundaries() {
+  // No sphere moves farther than displacement_limit() < skin before the next rebuild.
+  if (setup_.walls.empty() && rollers_.empty()) return;
+  near_boundary_.resize(p_.sphere_total());
+  kernels::mark_near_boundaries(
+      sphere_view(), x_at_build_.data(), y_at_build_.data(), setup_.box, setup_.walls.data(),
+      static_cast<int>(setup_.walls.size()), rollers_.data(), static_cast<int>(rollers_.size()),
+      setup_.laws.view(), setup_.skin, contacts_.boundary_state(), near_boundary_.data());
 }
 
 void Simulation::choose_pair_sums() {
@@ -185,7 +196,8 @@ void Simulation::compute_loads(double t_loads, double history_dt, Advance then,
   const kernels::BodyView b = p_.bodies();
   const kernels::SphereKinematics k = p_.kinematics();
   const kernels::SphereForces f = p_.sphere_forces();
-  const kernels::BoundaryState bs = contacts_.boundary_state();
+  kernels::BoundaryState bs = contacts_.boundary_state();
+  bs.near = near_boundary_.data();
   const std::uint32_t *offsets = contacts_.incidence_offsets(),
                       *entries = contacts_.incidence_entries();
   const kernels::PlaneWall* walls = setup_.walls.data();

@@ -114,6 +114,7 @@ class Simulation {
     a.fields("roller_angles", rollers_, &kernels::Roller::angle);
     set_point_bodies();  // a restored store may have another shape
     material_ = kernels::shared_material(p_.spheres());
+    mark_near_boundaries();  // from the restored build positions
   }
 
  private:
@@ -141,6 +142,8 @@ class Simulation {
   bool needs_rebuild() const;
   double displacement_limit() const;
   void rebuild();
+  /// Sets near_boundary_ from the build positions (kernels::mark_near_boundaries).
+  void mark_near_boundaries();
   /// Sets scatter_sums_ from the touching pairs of the present list.
   void choose_pair_sums();
   void remove_outflow();
@@ -172,6 +175,8 @@ class Simulation {
   std::optional<bool> next_moved_;
   bool scatter_sums_ = false;             ///< sum pair loads by scatter_pair_forces (few touching)
   std::optional<std::uint8_t> material_;  ///< kernels::shared_material, kept from the last rebuild
+  /// Per sphere: whether it may reach a boundary before the next rebuild (set at each rebuild).
+  std::vector<std::uint8_t> near_boundary_;
 };
 
 }  // namespace tonerdem

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <type_traits>
+#include <vector>
 
 #include "kernels/parallel.hpp"
 
@@ -340,12 +341,60 @@ void boundary_contact(const SphereView& s, std::size_t i, const ContactLaw& law,
 
 }  // namespace
 
+void mark_near_boundaries(SphereView s, const double* x0, const double* y0, PeriodicBox box,
+                          const PlaneWall* walls, int n_walls, const Roller* rollers, int n_rollers,
+                          ContactLawTable laws, double margin, BoundaryState st,
+                          std::uint8_t* near) {
+  const auto near_edge = [margin](double c, double origin, double period) {
+    return period > 0.0 && (c - origin < margin || origin + period - c < margin);
+  };
+  std::vector<double> highest(static_cast<std::size_t>(n_rollers));  // surface radius at most
+  for (int w = 0; w < n_rollers; ++w) {
+    const Roller& rl = rollers[w];
+    highest[w] = rl.profile_n == 0
+                     ? rl.radius
+                     : rl.radius + *std::max_element(rl.profile, rl.profile + rl.profile_n);
+  }
+  parallel_for(s.n, [&](std::size_t i) {
+    bool close = near_edge(x0[i], box.origin_x, box.period_x) ||
+                 near_edge(y0[i], box.origin_y, box.period_y);
+    for (int w = 0; w < n_walls && !close; ++w) {
+      const PlaneWall& pw = walls[w];
+      const double gap = (x0[i] - pw.px) * pw.nx + (y0[i] - pw.py) * pw.ny - s.radius[i];
+      close = gap <= laws(s.material[i], pw.material).reach() + margin;
+    }
+    for (int w = 0; w < n_rollers && !close; ++w) {
+      const Roller& rl = rollers[w];
+      const double dx = x0[i] - rl.cx, dy = y0[i] - rl.cy;
+      const double far =
+          s.radius[i] + highest[w] + laws(s.material[i], rl.material).reach() + margin;
+      close = dx * dx + dy * dy <= far * far;
+    }
+    near[i] = close;
+    if (close) return;
+    for (int w = 0; w < n_walls + n_rollers; ++w) {
+      const std::size_t h = static_cast<std::size_t>(w) * s.n + i;
+      st.eta[h] = 0.0;
+      st.touching[h] = 0;
+    }
+  });
+}
+
 void add_boundary_forces_range(SphereView s, const PlaneWall* walls, int n_walls,
                                const Roller* rollers, int n_rollers, ContactLawTable laws,
                                double dt, BoundaryState st, SphereForces f, std::size_t begin,
                                std::size_t end) {
   const std::size_t n = s.n;
   for (std::size_t i = begin; i < end; ++i) {
+    if (st.near && !st.near[i]) {
+      // Out of reach until the next rebuild, its history reset then: the exact test's additions
+      // of +0.0 (which turn a -0.0 sum into +0.0) and its zero overlap.
+      f.fx[i] += 0.0;
+      f.fy[i] += 0.0;
+      f.torque[i] += 0.0;
+      st.overlap[i] = 0.0;
+      continue;
+    }
     double fx = 0.0, fy = 0.0, tq = 0.0, max_xi = 0.0;
     for (int w = 0; w < n_walls + n_rollers; ++w) {
       const std::size_t h = static_cast<std::size_t>(w) * n + i;

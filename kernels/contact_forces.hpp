@@ -134,10 +134,24 @@ struct BoundaryState {
   double* __restrict eta = nullptr;
   std::uint8_t* __restrict touching = nullptr;
   double* __restrict overlap = nullptr;  ///< per sphere: the largest boundary overlap [m]
+  /// Per sphere: whether it may come within a boundary's reach before the next rebuild
+  /// (mark_near_boundaries); null: every sphere may.
+  const std::uint8_t* __restrict near = nullptr;
 };
 
+/// At a rebuild, from the spheres' positions then (x0, y0): near[i] = 0 where sphere i is out of
+/// every boundary's reach by more than `margin` (a profiled roller at its highest) and more than
+/// `margin` from a periodic edge (where its coordinate may wrap), else 1. A sphere that moves less
+/// than margin before the next rebuild stays out of reach while near[i] = 0; its history is
+/// reset here (eta 0, not touching), as the exact test of add_boundary_forces_range would.
+void mark_near_boundaries(SphereView s, const double* x0, const double* y0, PeriodicBox box,
+                          const PlaneWall* walls, int n_walls, const Roller* rollers, int n_rollers,
+                          ContactLawTable laws, double margin, BoundaryState state,
+                          std::uint8_t* near);
+
 /// Adds the boundary contact forces to f for the spheres [begin, end), boundary by boundary in a
-/// fixed order.
+/// fixed order. A sphere with state.near[i] = 0 only gets the additions of nothing and a zero
+/// overlap that the exact test would give it.
 void add_boundary_forces_range(SphereView s, const PlaneWall* walls, int n_walls,
                                const Roller* rollers, int n_rollers, ContactLawTable laws,
                                double dt, BoundaryState state, SphereForces f, std::size_t begin,
