@@ -45,17 +45,25 @@ void FieldPhysics::add_magnetic(ParticleStore& p, const kernels::PeriodicBox& bo
   // length scales (docs/physics-dipoles.md). The magnet's force (eq. 5.19, 5.21) uses the current
   // gradient every step.
   const bool refresh = step % setup_.dipole_interval == 0;
-  kernels::parallel_for(n, [&](std::size_t i) {
-    const mag::FieldSample s = field.sample(p.x[i], p.y[i]);
-    if (refresh) {
-      const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
-      const mag::Vec2 m = mag::magnetic_moment(setup_.magnetization, b, p.volume[i]);
-      p.mag_x[i] = m.x;
-      p.mag_y[i] = m.y;
+  kernels::parallel_chunks(n, [&](std::size_t begin, std::size_t end) {
+    constexpr std::size_t block = 64;  // the field at a block of bodies at once (sample_each)
+    mag::FieldSample at[block];
+    for (std::size_t first = begin; first < end; first += block) {
+      const std::size_t count = std::min(block, end - first);
+      field.sample_each(count, p.x.data() + first, p.y.data() + first, at);
+      for (std::size_t i = first; i < first + count; ++i) {
+        const mag::FieldSample& s = at[i - first];
+        if (refresh) {
+          const mag::Vec2 b{s.b.x + p.dipole_bx[i], s.b.y + p.dipole_by[i]};
+          const mag::Vec2 m = mag::magnetic_moment(setup_.magnetization, b, p.volume[i]);
+          p.mag_x[i] = m.x;
+          p.mag_y[i] = m.y;
+        }
+        const std::array<double, 2> f = mag::magnet_force({p.mag_x[i], p.mag_y[i]}, s.grad);
+        p.fx[i] += f[0];
+        p.fy[i] += f[1];
+      }
     }
-    const std::array<double, 2> f = mag::magnet_force({p.mag_x[i], p.mag_y[i]}, s.grad);
-    p.fx[i] += f[0];
-    p.fy[i] += f[1];
   });
   if (!setup_.dipoles) return;
   if (refresh)

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kernels/avx512_lanes.hpp"
+
 namespace tonerdem::kernels::magnetic {
 namespace {
 
@@ -166,6 +168,141 @@ FieldMap::WeighCell weigh_cell_for_this_cpu() {
   return __builtin_cpu_supports("avx512f") ? weigh_cell_avx512 : weigh_cell_pairs;
 }
 
+constexpr double kSlack = 1e-9;  // [spacings]: sample()'s tolerance at the edges of the grid
+
+// GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
+// with itself, which -W(maybe-)uninitialized reports where they are inlined.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+/// The Hermite basis of eight fractions, lane for lane as Hermite does it.
+struct HermiteLanes {
+  __m512d v0[2], v1[2], d0[2], d1[2];
+  [[gnu::target("avx512f"), gnu::always_inline]] explicit HermiteLanes(__m512d s) {
+    const __m512d s2 = s * s, s3 = s2 * s, one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0),
+                  three = _mm512_set1_pd(3.0);
+    v0[0] = two * s3 - three * s2 + one;
+    v0[1] = three * s2 - two * s3;
+    v1[0] = s3 - two * s2 + s;
+    v1[1] = s3 - s2;
+    d0[0] = _mm512_set1_pd(6.0) * (s2 - s);
+    d0[1] = avx512::negate(d0[0]);
+    d1[0] = three * s2 - _mm512_set1_pd(4.0) * s + one;
+    d1[1] = three * s2 - two * s;
+  }
+};
+
+/// std::clamp(c, 0, hi) lane for lane, and 0 in the lanes not inside (which then read node 0 and
+/// are dropped).
+TONERDEM_AVX512 __m512d clamp_inside(__m512d c, __m512d hi, __mmask8 inside) {
+  const __m512d zero = _mm512_setzero_pd();
+  c = _mm512_mask_mov_pd(c, _mm512_cmp_pd_mask(c, zero, _CMP_LT_OQ), zero);
+  c = _mm512_mask_mov_pd(c, _mm512_cmp_pd_mask(hi, c, _CMP_LT_OQ), hi);
+  return _mm512_maskz_mov_pd(inside, c);
+}
+
+/// The 8 x 8 doubles r[row][column] transposed in place (three rounds of shuffles).
+TONERDEM_AVX512 void transpose(__m512d (&r)[8]) {
+  __m512d t[8], u[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);      // columns 0 2 4 6 of rows 2k, 2k+1
+    t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);  // columns 1 3 5 7
+  }
+  for (int h = 0; h < 2; ++h)      // rows 0-3, then 4-7
+    for (int o = 0; o < 2; ++o) {  // even columns, then odd
+      const __m512d lo = t[4 * h + o], hi = t[4 * h + 2 + o];
+      u[4 * h + o] = _mm512_shuffle_f64x2(lo, hi, 0x88);      // columns 0 4 (or 1 5)
+      u[4 * h + 2 + o] = _mm512_shuffle_f64x2(lo, hi, 0xDD);  // columns 2 6 (or 3 7)
+    }
+  // u[q] (q < 4) holds rows 0-3 of columns (q&1) + 2 (q>>1) and (q&1) + 2 (q>>1) + 4; u[4 + q]
+  // rows 4-7 of the same.
+  for (int q = 0; q < 4; ++q) {
+    const int c = (q & 1) + 2 * (q >> 1);
+    r[c] = _mm512_shuffle_f64x2(u[q], u[4 + q], 0x88);
+    r[c + 4] = _mm512_shuffle_f64x2(u[q], u[4 + q], 0xDD);
+  }
+}
+
+/// sample_using(weigh_cell_pairs, x, y) for up to eight points, one per lane, each doing the
+/// scalar code's operations in its order (the cell, its fractions, the basis, the node weights and
+/// the node-by-node sums); each lane's node records loaded whole and transposed into the values'
+/// vectors. Lanes outside the grid read node 0 and are dropped.
+[[gnu::target("avx512f")]] void sample_lanes_avx512(const FieldMap::Layout& m, std::size_t count,
+                                                    const double* px, const double* py,
+                                                    FieldSample* out) {
+  const FieldMapGrid& g = m.grid;
+  const auto lanes = static_cast<__mmask8>((1u << count) - 1u);
+  const double u_max = static_cast<double>(g.nx - 1), v_max = static_cast<double>(g.ny - 1);
+  const __m512d u =
+      (_mm512_maskz_loadu_pd(lanes, px) - _mm512_set1_pd(g.x0)) * _mm512_set1_pd(m.inv_hx);
+  const __m512d v =
+      (_mm512_maskz_loadu_pd(lanes, py) - _mm512_set1_pd(g.y0)) * _mm512_set1_pd(m.inv_hy);
+  const __m512d low = _mm512_set1_pd(-kSlack), zero = _mm512_setzero_pd();
+  const __m512d u_hi = _mm512_set1_pd(u_max), v_hi = _mm512_set1_pd(v_max);
+  const __mmask8 inside = lanes & _mm512_cmp_pd_mask(u, low, _CMP_GE_OQ) &
+                          _mm512_cmp_pd_mask(u, _mm512_set1_pd(u_max + kSlack), _CMP_LE_OQ) &
+                          _mm512_cmp_pd_mask(v, low, _CMP_GE_OQ) &
+                          _mm512_cmp_pd_mask(v, _mm512_set1_pd(v_max + kSlack), _CMP_LE_OQ);
+  const __m512d uc = clamp_inside(u, u_hi, inside), vc = clamp_inside(v, v_hi, inside);
+  const __m256i i =
+      _mm256_min_epi32(_mm512_cvttpd_epi32(uc), _mm256_set1_epi32(static_cast<int>(g.nx - 2)));
+  const __m256i j =
+      _mm256_min_epi32(_mm512_cvttpd_epi32(vc), _mm256_set1_epi32(static_cast<int>(g.ny - 2)));
+  const HermiteLanes hs(uc - _mm512_cvtepi32_pd(i)), ht(vc - _mm512_cvtepi32_pd(j));
+  // Each lane's lower left node j nx + i.
+  alignas(32) int ci[8], cj[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(ci), i);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(cj), j);
+  const FieldMap::Node* corner[8];
+  for (int l = 0; l < 8; ++l)
+    corner[l] = m.nodes + static_cast<std::size_t>(cj[l]) * g.nx + static_cast<std::size_t>(ci[l]);
+  __m512d f[2] = {zero, zero}, fs[2] = {zero, zero}, ft[2] = {zero, zero};
+  for (int b = 0; b < 2; ++b)
+    for (int a = 0; a < 2; ++a) {
+      const std::size_t step = static_cast<std::size_t>(b) * g.nx + static_cast<std::size_t>(a);
+      __m512d node[8];  // lane l's node record, then its values f, fs, ft, fst across the lanes
+      for (int l = 0; l < 8; ++l) node[l] = _mm512_load_pd((corner[l] + step)->f);
+      transpose(node);
+      const __m512d w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
+                            hs.v1[a] * ht.v1[b]};
+      const __m512d ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
+                             hs.d1[a] * ht.v1[b]};
+      const __m512d wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
+                             hs.v1[a] * ht.d1[b]};
+      for (int c = 0; c < 2; ++c) {  // Node: f[2], fs[2], ft[2], fst[2]
+        const __m512d nf = node[c], nfs = node[2 + c], nft = node[4 + c], nfst = node[6 + c];
+        f[c] += w[0] * nf + w[1] * nfs + w[2] * nft + w[3] * nfst;
+        fs[c] += ws[0] * nf + ws[1] * nfs + ws[2] * nft + ws[3] * nfst;
+        ft[c] += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
+      }
+    }
+  const __m512d hx = _mm512_set1_pd(m.inv_hx), hy = _mm512_set1_pd(m.inv_hy);
+  alignas(64) double bx[8], by[8], xx[8], xy[8], yx[8], yy[8];
+  _mm512_store_pd(bx, f[0]);
+  _mm512_store_pd(by, f[1]);
+  _mm512_store_pd(xx, fs[0] * hx);
+  _mm512_store_pd(xy, ft[0] * hy);
+  _mm512_store_pd(yx, fs[1] * hx);
+  _mm512_store_pd(yy, ft[1] * hy);
+  for (std::size_t l = 0; l < count; ++l)
+    out[l] = (inside >> l) & 1u
+                 ? FieldSample{{bx[l], by[l]}, {xx[l], xy[l], yx[l], yy[l], 0.0}, true}
+                 : FieldSample{};
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+/// The lanes' kernel where the CPU runs it, else none (sample_each then samples point by point).
+FieldMap::SampleLanes sample_lanes_for_this_cpu() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") ? sample_lanes_avx512 : nullptr;
+}
+
 }  // namespace
 
 FieldSample FieldMap::sample(double x, double y) const {
@@ -177,8 +314,20 @@ FieldSample FieldMap::sample_baseline(double x, double y) const {
   return sample_using(weigh_cell_pairs, x, y);
 }
 
+void FieldMap::sample_each(std::size_t n, const double* x, const double* y,
+                           FieldSample* out) const {
+  static const SampleLanes lanes = sample_lanes_for_this_cpu();
+  // The lanes' cell indices are 32-bit.
+  if (lanes == nullptr || grid_.nx > (1u << 30) || grid_.ny > (1u << 30)) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = sample(x[k], y[k]);
+    return;
+  }
+  const Layout layout{grid_, inv_hx_, inv_hy_, nodes_.data()};
+  for (std::size_t k = 0; k < n; k += 8)
+    lanes(layout, std::min<std::size_t>(8, n - k), x + k, y + k, out + k);
+}
+
 FieldSample FieldMap::sample_using(WeighCell weigh_cell, double x, double y) const {
-  constexpr double kSlack = 1e-9;  // [spacings]
   const double u_max = static_cast<double>(grid_.nx - 1), v_max = static_cast<double>(grid_.ny - 1);
   const double u = (x - grid_.x0) * inv_hx_, v = (y - grid_.y0) * inv_hy_;
   if (!(u >= -kSlack && u <= u_max + kSlack && v >= -kSlack && v <= v_max + kSlack)) return {};

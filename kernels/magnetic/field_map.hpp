@@ -66,6 +66,9 @@ class FieldMap {
   /// sample() with the x86-64 baseline's code (SSE2) on any CPU: the reference that the wider
   /// version must equal bit for bit.
   [[nodiscard]] FieldSample sample_baseline(double x, double y) const;
+  /// out[k] = sample(x[k], y[k]) for k < n, the same bits; eight points per AVX-512 vector (a lane
+  /// each) where the CPU has it.
+  void sample_each(std::size_t n, const double* x, const double* y, FieldSample* out) const;
 
   [[nodiscard]] const FieldMapGrid& grid() const { return grid_; }
   /// The node value B at node (i, j) [T], i < nx, j < ny (unchecked).
@@ -82,6 +85,15 @@ class FieldMap {
   /// The cell of nodes n[row][column] weighed at the fractions (s, t) of the cell:
   /// out = {Bx, By, dBx/ds, dBy/ds, dBx/dt, dBy/dt} (index units).
   using WeighCell = void (*)(const Node* const (&n)[2][2], double s, double t, double (&out)[6]);
+  /// What a query reads (public for the ISA versions of sample_each).
+  struct Layout {
+    const FieldMapGrid& grid;
+    double inv_hx, inv_hy;
+    const Node* nodes;
+  };
+  /// Up to eight points [0, count) of x, y sampled at once (sample_each's kernel).
+  using SampleLanes = void (*)(const Layout& map, std::size_t count, const double* x,
+                               const double* y, FieldSample* out);
 
  private:
   [[nodiscard]] FieldSample sample_using(WeighCell weigh_cell, double x, double y) const;

@@ -440,4 +440,29 @@ TEST_CASE("the widest version of the sample gives the baseline's bits", "[fieldm
     differ += bits(wide) != bits(base);
   }
   CHECK(differ == 0);
+
+  // sample_each, eight points per vector: the same points with some outside the grid (by a few
+  // spacings, and on the slack's edge) and not finite, in runs of 1 to 19 (full and partial
+  // vectors).
+  const double u_edge = g.x0 + static_cast<double>(g.nx - 1) * g.hx;
+  for (const double x :
+       {g.x0 - 3 * g.hx, g.x0 - 2e-9 * g.hx, u_edge + 0.5e-9 * g.hx, u_edge + 2e-9 * g.hx,
+        std::nan(""), std::numeric_limits<double>::infinity()})
+    for (const double y : {g.y0 + 0.3 * g.hy, g.y0 - 1e-3, std::nan("")}) points.push_back({x, y});
+  std::vector<double> xs, ys;
+  for (const Vec2 p : points) xs.push_back(p.x), ys.push_back(p.y);
+  int differ_each = 0, inside = 0, outside = 0;
+  for (std::size_t first = 0, run = 1; first < points.size(); first += run, run = run % 19 + 1) {
+    const std::size_t count = std::min(run, points.size() - first);
+    std::vector<FieldSample> each(count);
+    map.sample_each(count, xs.data() + first, ys.data() + first, each.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      const FieldSample base = map.sample_baseline(xs[first + k], ys[first + k]);
+      differ_each += each[k].inside != base.inside || bits(each[k]) != bits(base);
+      (base.inside ? inside : outside) += 1;
+    }
+  }
+  CAPTURE(inside, outside);
+  CHECK(outside == 17);  // the 18 added points but the one within the slack
+  CHECK(differ_each == 0);
 }
