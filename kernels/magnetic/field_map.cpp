@@ -35,12 +35,15 @@ Pair load_pair(const double (&v)[2]) {
 }
 
 /// The cubic Hermite basis at s in [0, 1] and its derivative: value weights v0 (node values of
-/// the cell's left and right node), v1 (node slopes), and d0, d1 their s-derivatives; each in
-/// both lanes of a Pair, to weight both components.
-struct Hermite {
-  Pair v0[2], v1[2], d0[2], d1[2];
-  explicit Hermite(double x) {
-    const Pair s = {x, x}, s2 = s * s, s3 = s2 * s;
+/// the cell's left and right node), v1 (node slopes), and d0, d1 their s-derivatives. V is a
+/// vector type of the GCC/Clang extension: a Pair with s in both lanes (to weight both
+/// components), or eight fractions in AVX-512 lanes (FieldMap::sample_each); each lane does the
+/// scalar arithmetic, in its order.
+template <class V>
+struct HermiteBasis {
+  V v0[2], v1[2], d0[2], d1[2];
+  [[gnu::always_inline]] explicit HermiteBasis(const V& s) {
+    const V s2 = s * s, s3 = s2 * s;
     v0[0] = 2.0 * s3 - 3.0 * s2 + 1.0;
     v0[1] = 3.0 * s2 - 2.0 * s3;
     v1[0] = s3 - 2.0 * s2 + s;
@@ -51,6 +54,24 @@ struct Hermite {
     d1[1] = 3.0 * s2 - 2.0 * s;
   }
 };
+
+/// Adds node (row b, column a) of a cell with values nf, nfs, nft, fst to the sums of the value f
+/// and its s- and t-derivatives: for each of the four values a weight that is a product of an s-
+/// and a t-basis function, the node's four terms summed in that order.
+template <class V>
+[[gnu::always_inline]] inline void add_node(const HermiteBasis<V>& hs, const HermiteBasis<V>& ht,
+                                            int a, int b, const V& nf, const V& nfs, const V& nft,
+                                            const V& nfst, V& f, V& fs, V& ft) {
+  const V w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
+                  hs.v1[a] * ht.v1[b]};
+  const V ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
+                   hs.d1[a] * ht.v1[b]};
+  const V wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
+                   hs.v1[a] * ht.d1[b]};
+  f += w[0] * nf + w[1] * nfs + w[2] * nft + w[3] * nfst;
+  fs += ws[0] * nf + ws[1] * nfs + ws[2] * nft + ws[3] * nfst;
+  ft += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
+}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("FieldMap: " + what);
@@ -106,23 +127,13 @@ namespace {
 /// terms are summed in that order and added to the running sum, node by node.
 void weigh_cell_pairs(const FieldMap::Node* const (&n)[2][2], double s, double t,
                       double (&out)[6]) {
-  const Hermite hs(s), ht(t);
+  const HermiteBasis<Pair> hs(Pair{s, s}), ht(Pair{t, t});
   Pair f = {0.0, 0.0}, fs = {0.0, 0.0}, ft = {0.0, 0.0};  // lanes Bx, By
   for (int b = 0; b < 2; ++b) {
     for (int a = 0; a < 2; ++a) {
       const FieldMap::Node& node = *n[b][a];
-      const Pair nf = load_pair(node.f), nfs = load_pair(node.fs), nft = load_pair(node.ft),
-                 nfst = load_pair(node.fst);
-      // Weights of the node's f, fs, ft, fst in the value, its s- and its t-derivative.
-      const Pair w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
-                         hs.v1[a] * ht.v1[b]};
-      const Pair ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
-                          hs.d1[a] * ht.v1[b]};
-      const Pair wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
-                          hs.v1[a] * ht.d1[b]};
-      f += w[0] * nf + w[1] * nfs + w[2] * nft + w[3] * nfst;
-      fs += ws[0] * nf + ws[1] * nfs + ws[2] * nft + ws[3] * nfst;
-      ft += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
+      add_node(hs, ht, a, b, load_pair(node.f), load_pair(node.fs), load_pair(node.ft),
+               load_pair(node.fst), f, fs, ft);
     }
   }
   out[0] = f[0], out[1] = f[1], out[2] = fs[0], out[3] = fs[1], out[4] = ft[0], out[5] = ft[1];
@@ -136,7 +147,7 @@ using Lanes = double __attribute__((vector_size(64)));
 
 [[gnu::target("avx512f")]] void weigh_cell_avx512(const FieldMap::Node* const (&n)[2][2], double s,
                                                   double t, double (&out)[6]) {
-  const Hermite hs(s), ht(t);
+  const HermiteBasis<Pair> hs(Pair{s, s}), ht(Pair{t, t});
   // s-weights: value, value, s-derivative, s-derivative, value, value (the lanes of f, fs, ft);
   // the t-weights alike, with the t-derivative in the lanes of ft.
   Lanes sum = {};
@@ -178,23 +189,6 @@ constexpr double kSlack = 1e-9;  // [spacings]: sample()'s tolerance at the edge
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-/// The Hermite basis of eight fractions, lane for lane as Hermite does it.
-struct HermiteLanes {
-  __m512d v0[2], v1[2], d0[2], d1[2];
-  [[gnu::target("avx512f"), gnu::always_inline]] explicit HermiteLanes(__m512d s) {
-    const __m512d s2 = s * s, s3 = s2 * s, one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0),
-                  three = _mm512_set1_pd(3.0);
-    v0[0] = two * s3 - three * s2 + one;
-    v0[1] = three * s2 - two * s3;
-    v1[0] = s3 - two * s2 + s;
-    v1[1] = s3 - s2;
-    d0[0] = _mm512_set1_pd(6.0) * (s2 - s);
-    d0[1] = avx512::negate(d0[0]);
-    d1[0] = three * s2 - _mm512_set1_pd(4.0) * s + one;
-    d1[1] = three * s2 - two * s;
-  }
-};
-
 /// std::clamp(c, 0, hi) lane for lane, and 0 in the lanes not inside (which then read node 0 and
 /// are dropped).
 TONERDEM_AVX512 __m512d clamp_inside(__m512d c, __m512d hi, __mmask8 inside) {
@@ -205,8 +199,8 @@ TONERDEM_AVX512 __m512d clamp_inside(__m512d c, __m512d hi, __mmask8 inside) {
 }
 
 /// The 8 x 8 doubles r[row][column] transposed in place (three rounds of shuffles).
-TONERDEM_AVX512 void transpose(__m512d (&r)[8]) {
-  __m512d t[8], u[8];
+TONERDEM_AVX512 void transpose(Lanes (&r)[8]) {
+  Lanes t[8], u[8];
   for (int k = 0; k < 4; ++k) {
     t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);      // columns 0 2 4 6 of rows 2k, 2k+1
     t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);  // columns 1 3 5 7
@@ -240,7 +234,7 @@ TONERDEM_AVX512 void transpose(__m512d (&r)[8]) {
       (_mm512_maskz_loadu_pd(lanes, px) - _mm512_set1_pd(g.x0)) * _mm512_set1_pd(m.inv_hx);
   const __m512d v =
       (_mm512_maskz_loadu_pd(lanes, py) - _mm512_set1_pd(g.y0)) * _mm512_set1_pd(m.inv_hy);
-  const __m512d low = _mm512_set1_pd(-kSlack), zero = _mm512_setzero_pd();
+  const __m512d low = _mm512_set1_pd(-kSlack);
   const __m512d u_hi = _mm512_set1_pd(u_max), v_hi = _mm512_set1_pd(v_max);
   const __mmask8 inside = lanes & _mm512_cmp_pd_mask(u, low, _CMP_GE_OQ) &
                           _mm512_cmp_pd_mask(u, _mm512_set1_pd(u_max + kSlack), _CMP_LE_OQ) &
@@ -251,7 +245,7 @@ TONERDEM_AVX512 void transpose(__m512d (&r)[8]) {
       _mm256_min_epi32(_mm512_cvttpd_epi32(uc), _mm256_set1_epi32(static_cast<int>(g.nx - 2)));
   const __m256i j =
       _mm256_min_epi32(_mm512_cvttpd_epi32(vc), _mm256_set1_epi32(static_cast<int>(g.ny - 2)));
-  const HermiteLanes hs(uc - _mm512_cvtepi32_pd(i)), ht(vc - _mm512_cvtepi32_pd(j));
+  const HermiteBasis<Lanes> hs(uc - _mm512_cvtepi32_pd(i)), ht(vc - _mm512_cvtepi32_pd(j));
   // Each lane's lower left node j nx + i.
   alignas(32) int ci[8], cj[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(ci), i);
@@ -259,25 +253,15 @@ TONERDEM_AVX512 void transpose(__m512d (&r)[8]) {
   const FieldMap::Node* corner[8];
   for (int l = 0; l < 8; ++l)
     corner[l] = m.nodes + static_cast<std::size_t>(cj[l]) * g.nx + static_cast<std::size_t>(ci[l]);
-  __m512d f[2] = {zero, zero}, fs[2] = {zero, zero}, ft[2] = {zero, zero};
+  Lanes f[2] = {}, fs[2] = {}, ft[2] = {};
   for (int b = 0; b < 2; ++b)
     for (int a = 0; a < 2; ++a) {
       const std::size_t step = static_cast<std::size_t>(b) * g.nx + static_cast<std::size_t>(a);
-      __m512d node[8];  // lane l's node record, then its values f, fs, ft, fst across the lanes
+      Lanes node[8];  // lane l's node record, then its values f, fs, ft, fst across the lanes
       for (int l = 0; l < 8; ++l) node[l] = _mm512_load_pd((corner[l] + step)->f);
       transpose(node);
-      const __m512d w[4] = {hs.v0[a] * ht.v0[b], hs.v1[a] * ht.v0[b], hs.v0[a] * ht.v1[b],
-                            hs.v1[a] * ht.v1[b]};
-      const __m512d ws[4] = {hs.d0[a] * ht.v0[b], hs.d1[a] * ht.v0[b], hs.d0[a] * ht.v1[b],
-                             hs.d1[a] * ht.v1[b]};
-      const __m512d wt[4] = {hs.v0[a] * ht.d0[b], hs.v1[a] * ht.d0[b], hs.v0[a] * ht.d1[b],
-                             hs.v1[a] * ht.d1[b]};
-      for (int c = 0; c < 2; ++c) {  // Node: f[2], fs[2], ft[2], fst[2]
-        const __m512d nf = node[c], nfs = node[2 + c], nft = node[4 + c], nfst = node[6 + c];
-        f[c] += w[0] * nf + w[1] * nfs + w[2] * nft + w[3] * nfst;
-        fs[c] += ws[0] * nf + ws[1] * nfs + ws[2] * nft + ws[3] * nfst;
-        ft[c] += wt[0] * nf + wt[1] * nfs + wt[2] * nft + wt[3] * nfst;
-      }
+      for (int c = 0; c < 2; ++c)  // Node: f[2], fs[2], ft[2], fst[2]
+        add_node(hs, ht, a, b, node[c], node[2 + c], node[4 + c], node[6 + c], f[c], fs[c], ft[c]);
     }
   const __m512d hx = _mm512_set1_pd(m.inv_hx), hy = _mm512_set1_pd(m.inv_hy);
   alignas(64) double bx[8], by[8], xx[8], xy[8], yx[8], yy[8];
