@@ -1,7 +1,7 @@
 #pragma once
 // Helpers of the AVX-512 versions of the kernels (pair_block_passes.cpp, magnetic/
-// dipole_group_sums.cpp): eight doubles per vector, each lane doing the scalar code's arithmetic.
-// Include only in a translation unit that chooses the version at run time
+// dipole_group_sums.cpp, magnetic/field_map.cpp): eight doubles per vector, each lane doing the
+// scalar code's arithmetic. Include only in a translation unit that chooses the version at run time
 // (__builtin_cpu_supports): these functions are compiled for AVX-512 whatever the build's target.
 #include <immintrin.h>
 
@@ -9,6 +9,19 @@
 
 /// An AVX-512 helper, inlined into its AVX-512 caller.
 #define TONERDEM_AVX512 [[gnu::target("avx512f"), gnu::always_inline]] inline
+
+/// Around the AVX-512 code: GCC 12's intrinsics leave the unused lanes of a result "undefined" by
+/// initialising a variable with itself, which -W(maybe-)uninitialized reports where they are
+/// inlined.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TONERDEM_AVX512_WARNINGS_OFF                                                   \
+  _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wuninitialized\"") \
+      _Pragma("GCC diagnostic ignored \"-Wmaybe-uninitialized\"")
+#define TONERDEM_AVX512_WARNINGS_ON _Pragma("GCC diagnostic pop")
+#else
+#define TONERDEM_AVX512_WARNINGS_OFF
+#define TONERDEM_AVX512_WARNINGS_ON
+#endif
 
 namespace tonerdem::kernels::avx512 {
 

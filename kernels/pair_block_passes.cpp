@@ -25,12 +25,7 @@ void evaluate_baseline(const ContactLaw& law, SphereView s, double dt, const Tou
 // become masks, except the uniform ones (the adhesion model) and the friction cap's, taken only
 // when a lane slides.
 
-// GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
-// with itself, which -Wmaybe-uninitialized reports where they are inlined.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+TONERDEM_AVX512_WARNINGS_OFF
 
 using avx512::magnitude;
 using avx512::min_image;
@@ -230,9 +225,7 @@ TONERDEM_AVX512 void store_results(__m512d fx, __m512d fy, __m512d ta, __m512d t
   for (std::uint32_t j = whole; j < t.n; ++j) evaluate_touching_pair(law, s, dt, t, j, eta, result);
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+TONERDEM_AVX512_WARNINGS_ON
 
 }  // namespace
 

@@ -34,12 +34,7 @@ void group_sums_baseline(const BinnedDipoles& d, const DipoleGroup& g, const Per
   }
 }
 
-// GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
-// with itself, which -Wmaybe-uninitialized reports where they are inlined.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+TONERDEM_AVX512_WARNINGS_OFF
 
 /// dipole_field and dipole_pair_force (dipole.hpp) lane for lane, in their order of operations
 /// (the field's m.r carries the + m_z r_z = + 0.0 of dipole_field_3d). A lane adds only where
@@ -84,9 +79,7 @@ void group_sums_baseline(const BinnedDipoles& d, const DipoleGroup& g, const Per
   _mm512_storeu_pd(out.fy, fy);
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+TONERDEM_AVX512_WARNINGS_ON
 
 }  // namespace
 

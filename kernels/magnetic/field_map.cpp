@@ -122,9 +122,11 @@ FieldMap::FieldMap(const FieldMapGrid& grid, std::span<const double> bx, std::sp
 
 namespace {
 
-/// FieldMap::WeighCell in SSE2 pairs (the lanes Bx, By): for each node and each of its four values
-/// (f, fs, ft, fst) a weight that is a product of an s- and a t-basis function; the node's four
-/// terms are summed in that order and added to the running sum, node by node.
+/// The cell of nodes n[row][column] weighed at the fractions (s, t) of the cell, out = {Bx, By,
+/// dBx/ds, dBy/ds, dBx/dt, dBy/dt} (index units), in SSE2 pairs (the lanes Bx, By): for each node
+/// and each of its four values (f, fs, ft, fst) a weight that is a product of an s- and a t-basis
+/// function; the node's four terms are summed in that order and added to the running sum, node by
+/// node.
 void weigh_cell_pairs(const FieldMap::Node* const (&n)[2][2], double s, double t,
                       double (&out)[6]) {
   const HermiteBasis<Pair> hs(Pair{s, s}), ht(Pair{t, t});
@@ -139,55 +141,13 @@ void weigh_cell_pairs(const FieldMap::Node* const (&n)[2][2], double s, double t
   out[0] = f[0], out[1] = f[1], out[2] = fs[0], out[3] = fs[1], out[4] = ft[0], out[5] = ft[1];
 }
 
-/// The same arithmetic, lane for lane, with f, fs and ft side by side in one AVX-512 vector
-/// (lanes 6, 7 repeat f and are dropped): per node 4 weight products, 4 products and 4 additions
-/// instead of 12, 12 and 12 pairs. The kernels are compiled without FMA contraction, so every
-/// product and sum rounds as in the SSE2 version (test_field_map.cpp checks the bits).
+/// Eight doubles, one AVX-512 vector (a GCC/Clang vector extension; __m512d's attributes would be
+/// lost as a template argument).
 using Lanes = double __attribute__((vector_size(64)));
-
-[[gnu::target("avx512f")]] void weigh_cell_avx512(const FieldMap::Node* const (&n)[2][2], double s,
-                                                  double t, double (&out)[6]) {
-  const HermiteBasis<Pair> hs(Pair{s, s}), ht(Pair{t, t});
-  // s-weights: value, value, s-derivative, s-derivative, value, value (the lanes of f, fs, ft);
-  // the t-weights alike, with the t-derivative in the lanes of ft.
-  Lanes sum = {};
-  for (int b = 0; b < 2; ++b) {
-    const double tv0 = ht.v0[b][0], td0 = ht.d0[b][0], tv1 = ht.v1[b][0], td1 = ht.d1[b][0];
-    const Lanes t0 = {tv0, tv0, tv0, tv0, td0, td0, tv0, tv0};
-    const Lanes t1 = {tv1, tv1, tv1, tv1, td1, td1, tv1, tv1};
-    for (int a = 0; a < 2; ++a) {
-      const double sv0 = hs.v0[a][0], sd0 = hs.d0[a][0], sv1 = hs.v1[a][0], sd1 = hs.d1[a][0];
-      const Lanes s0 = {sv0, sv0, sd0, sd0, sv0, sv0, sv0, sv0};
-      const Lanes s1 = {sv1, sv1, sd1, sd1, sv1, sv1, sv1, sv1};
-      const FieldMap::Node& nd = *n[b][a];
-      const Lanes nf = {nd.f[0], nd.f[1], nd.f[0], nd.f[1], nd.f[0], nd.f[1], nd.f[0], nd.f[1]};
-      const Lanes nfs = {nd.fs[0], nd.fs[1], nd.fs[0], nd.fs[1],
-                         nd.fs[0], nd.fs[1], nd.fs[0], nd.fs[1]};
-      const Lanes nft = {nd.ft[0], nd.ft[1], nd.ft[0], nd.ft[1],
-                         nd.ft[0], nd.ft[1], nd.ft[0], nd.ft[1]};
-      const Lanes nfst = {nd.fst[0], nd.fst[1], nd.fst[0], nd.fst[1],
-                          nd.fst[0], nd.fst[1], nd.fst[0], nd.fst[1]};
-      sum += s0 * t0 * nf + s1 * t0 * nfs + s0 * t1 * nft + s1 * t1 * nfst;
-    }
-  }
-  for (int k = 0; k < 6; ++k) out[k] = sum[k];
-}
-
-/// The AVX-512 version where the CPU runs it (chosen in plain code: see contact_forces.cpp).
-FieldMap::WeighCell weigh_cell_for_this_cpu() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") ? weigh_cell_avx512 : weigh_cell_pairs;
-}
 
 constexpr double kSlack = 1e-9;  // [spacings]: sample()'s tolerance at the edges of the grid
 
-// GCC 12's intrinsics leave the unused lanes of a result "undefined" by initialising a variable
-// with itself, which -W(maybe-)uninitialized reports where they are inlined.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+TONERDEM_AVX512_WARNINGS_OFF
 
 /// std::clamp(c, 0, hi) lane for lane, and 0 in the lanes not inside (which then read node 0 and
 /// are dropped).
@@ -220,7 +180,7 @@ TONERDEM_AVX512 void transpose(Lanes (&r)[8]) {
   }
 }
 
-/// sample_using(weigh_cell_pairs, x, y) for up to eight points, one per lane, each doing the
+/// sample_baseline(x, y) for up to eight points, one per lane, each doing the
 /// scalar code's operations in its order (the cell, its fractions, the basis, the node weights and
 /// the node-by-node sums); each lane's node records loaded whole and transposed into the values'
 /// vectors. Lanes outside the grid read node 0 and are dropped.
@@ -277,9 +237,7 @@ TONERDEM_AVX512 void transpose(Lanes (&r)[8]) {
                  : FieldSample{};
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+TONERDEM_AVX512_WARNINGS_ON
 
 /// The lanes' kernel where the CPU runs it, else none (sample_each then samples point by point).
 FieldMap::SampleLanes sample_lanes_for_this_cpu() {
@@ -290,12 +248,9 @@ FieldMap::SampleLanes sample_lanes_for_this_cpu() {
 }  // namespace
 
 FieldSample FieldMap::sample(double x, double y) const {
-  static const WeighCell widest = weigh_cell_for_this_cpu();
-  return sample_using(widest, x, y);
-}
-
-FieldSample FieldMap::sample_baseline(double x, double y) const {
-  return sample_using(weigh_cell_pairs, x, y);
+  FieldSample out;
+  sample_each(1, &x, &y, &out);
+  return out;
 }
 
 void FieldMap::sample_each(std::size_t n, const double* x, const double* y,
@@ -303,7 +258,7 @@ void FieldMap::sample_each(std::size_t n, const double* x, const double* y,
   static const SampleLanes lanes = sample_lanes_for_this_cpu();
   // The lanes' cell indices are 32-bit.
   if (lanes == nullptr || grid_.nx > (1u << 30) || grid_.ny > (1u << 30)) {
-    for (std::size_t k = 0; k < n; ++k) out[k] = sample(x[k], y[k]);
+    for (std::size_t k = 0; k < n; ++k) out[k] = sample_baseline(x[k], y[k]);
     return;
   }
   const Layout layout{grid_, inv_hx_, inv_hy_, nodes_.data()};
@@ -311,7 +266,7 @@ void FieldMap::sample_each(std::size_t n, const double* x, const double* y,
     lanes(layout, std::min<std::size_t>(8, n - k), x + k, y + k, out + k);
 }
 
-FieldSample FieldMap::sample_using(WeighCell weigh_cell, double x, double y) const {
+FieldSample FieldMap::sample_baseline(double x, double y) const {
   const double u_max = static_cast<double>(grid_.nx - 1), v_max = static_cast<double>(grid_.ny - 1);
   const double u = (x - grid_.x0) * inv_hx_, v = (y - grid_.y0) * inv_hy_;
   if (!(u >= -kSlack && u <= u_max + kSlack && v >= -kSlack && v <= v_max + kSlack)) return {};
@@ -321,7 +276,7 @@ FieldSample FieldMap::sample_using(WeighCell weigh_cell, double x, double y) con
   const Node* row = &nodes_[j * grid_.nx + i];
   const Node* const cell[2][2] = {{row, row + 1}, {row + grid_.nx, row + grid_.nx + 1}};
   double c[6];
-  weigh_cell(cell, uc - static_cast<double>(i), vc - static_cast<double>(j), c);
+  weigh_cell_pairs(cell, uc - static_cast<double>(i), vc - static_cast<double>(j), c);
   FieldSample out;
   out.b = {c[0], c[1]};
   out.grad = {c[2] * inv_hx_, c[4] * inv_hy_, c[3] * inv_hx_, c[5] * inv_hy_, 0.0};

@@ -61,7 +61,7 @@ class FieldMap {
 
   /// B and grad B of the interpolant at (x, y) [m]. Inside means within the closed rectangle of
   /// the nodes, widened by 1e-9 spacings to absorb rounding of coordinates on the edge.
-  /// Evaluated with AVX-512 where the CPU has it; the same bits as sample_baseline().
+  /// Evaluated as sample_each of one point; the same bits as sample_baseline().
   [[nodiscard]] FieldSample sample(double x, double y) const;
   /// sample() with the x86-64 baseline's code (SSE2) on any CPU: the reference that the wider
   /// version must equal bit for bit.
@@ -74,7 +74,7 @@ class FieldMap {
   /// The node value B at node (i, j) [T], i < nx, j < ny (unchecked).
   [[nodiscard]] Vec2 node_b(std::size_t i, std::size_t j) const;
 
-  /// Per node (public for the ISA versions of the interpolation): value and derivatives in index
+  /// Per node (public for the AVX-512 version of the interpolation): value and derivatives in index
   /// units (h dF/dx, h dF/dy, hx hy d2F/dxdy), for component 0 (Bx) and 1 (By): 64 bytes, all a
   /// query needs from the node, aligned to one cache line (a query reads two pairs of adjacent
   /// nodes: two lines each instead of three).
@@ -82,9 +82,6 @@ class FieldMap {
     double f[2], fs[2], ft[2], fst[2];
   };
   static_assert(sizeof(Node) == 64);
-  /// The cell of nodes n[row][column] weighed at the fractions (s, t) of the cell:
-  /// out = {Bx, By, dBx/ds, dBy/ds, dBx/dt, dBy/dt} (index units).
-  using WeighCell = void (*)(const Node* const (&n)[2][2], double s, double t, double (&out)[6]);
   /// What a query reads (public for the ISA versions of sample_each).
   struct Layout {
     const FieldMapGrid& grid;
@@ -96,8 +93,6 @@ class FieldMap {
                                const double* y, FieldSample* out);
 
  private:
-  [[nodiscard]] FieldSample sample_using(WeighCell weigh_cell, double x, double y) const;
-
   FieldMapGrid grid_;
   double inv_hx_ = 0.0, inv_hy_ = 0.0;
   std::vector<Node> nodes_;
